@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.18)
+project(abinitio LANGUAGES CXX VERSION 0.1)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+
+include(cmake/EmbedText.cmake)
+
+# --- library: core (pure C++, no OpenGL) and gl (everything that needs a context) ---
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS lib/core/abinitio/*.cpp)
+add_library(abinitio_core STATIC ${CORE_SOURCES})
+target_include_directories(abinitio_core PUBLIC lib/core)
+target_include_directories(abinitio_core PRIVATE ${STB_INCLUDE_DIR})
+
+file(GLOB GL_SOURCES CONFIGURE_DEPENDS lib/gl/abinitio/*.cpp)
+add_library(abinitio_gl STATIC ${GL_SOURCES})
+target_include_directories(abinitio_gl PUBLIC lib/gl)
+target_link_libraries(abinitio_gl PUBLIC abinitio_core PkgConfig::EPOXY PkgConfig::GLFW PkgConfig::EGL
+                      PkgConfig::FREETYPE)
+target_compile_definitions(abinitio_gl PUBLIC GLFW_INCLUDE_NONE)
+
+# --- demos: one file each, self-registering; an OBJECT library so no registration is dropped ---
+file(GLOB DEMO_SOURCES CONFIGURE_DEPENDS demos/*.cpp)
+file(GLOB DEMO_SHADERS CONFIGURE_DEPENDS demos/shaders/*.glsl)
+file(GLOB DEMO_DATA CONFIGURE_DEPENDS demos/data/*.txt)
+embed_text_files(EMBEDDED_SOURCES ${DEMO_SHADERS} ${DEMO_DATA})
+add_library(abinitio_demos OBJECT ${DEMO_SOURCES} ${EMBEDDED_SOURCES})
+target_link_libraries(abinitio_demos PUBLIC abinitio_gl)
+target_compile_definitions(abinitio_demos PRIVATE ABINITIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# --- the tool ---
+file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS tool/*.cpp)
+add_executable(abinitio ${TOOL_SOURCES})
+target_link_libraries(abinitio PRIVATE abinitio_demos abinitio_gl)
+
+# --- tests and benchmarks ---
+option(ABINITIO_TESTS "Build tests" ON)
+option(ABINITIO_BENCH "Build benchmarks" ON)
+if(ABINITIO_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ABINITIO_BENCH)
+  add_subdirectory(bench)
+endif()

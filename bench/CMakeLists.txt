@@ -1,0 +1,12 @@
+# Benchmarks (Google Benchmark): each compares ours with a peer, or reports a speed, in one run.
+find_package(benchmark REQUIRED)
+file(GLOB BENCH_CPU_SOURCES CONFIGURE_DEPENDS cpu/*.cpp)
+if(BENCH_CPU_SOURCES)
+  add_executable(bench_cpu ${BENCH_CPU_SOURCES})
+  target_link_libraries(bench_cpu PRIVATE abinitio_core benchmark::benchmark_main)
+endif()
+file(GLOB BENCH_GL_SOURCES CONFIGURE_DEPENDS gl/*.cpp)
+if(BENCH_GL_SOURCES)
+  add_executable(bench_gl ${BENCH_GL_SOURCES})
+  target_link_libraries(bench_gl PRIVATE abinitio_demos abinitio_gl benchmark::benchmark_main)
+endif()

@@ -1,0 +1,188 @@
+#include "abinitio/Headless.h"
+
+#include <epoxy/egl.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "abinitio/DemoRunner.h"
+
+namespace abinitio {
+
+namespace {
+
+struct HeadlessContext {
+    EGLDisplay display = EGL_NO_DISPLAY;
+    EGLContext context = EGL_NO_CONTEXT;
+};
+
+EGLDisplay sharedDisplay = EGL_NO_DISPLAY;
+HeadlessContext contexts[2];  // indexed by Profile
+
+// The surfaceless display: plain eglGetDisplay would pick X11 and fail without DISPLAY.
+EGLDisplay OpenDisplay(std::string *error) {
+    if (sharedDisplay != EGL_NO_DISPLAY) return sharedDisplay;
+    EGLDisplay d = EGL_NO_DISPLAY;
+    if (epoxy_has_egl_extension(EGL_NO_DISPLAY, "EGL_MESA_platform_surfaceless"))
+        d = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    if (d == EGL_NO_DISPLAY && epoxy_has_egl_extension(EGL_NO_DISPLAY, "EGL_EXT_platform_device")) {
+        EGLDeviceEXT devices[8];
+        EGLint n = 0;
+        if (eglQueryDevicesEXT(8, devices, &n) && n > 0)
+            d = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devices[0], nullptr);
+    }
+    EGLint major = 0, minor = 0;
+    if (d == EGL_NO_DISPLAY || !eglInitialize(d, &major, &minor)) {
+        if (error) *error = "no usable OpenGL: EGL has no surfaceless or device display (install Mesa's libegl-mesa0)";
+        return EGL_NO_DISPLAY;
+    }
+    return sharedDisplay = d;
+}
+
+}  // namespace
+
+bool MakeHeadlessContextCurrent(Profile profile, std::string *error) {
+    HeadlessContext &hc = contexts[int(profile)];
+    if (hc.context == EGL_NO_CONTEXT) {
+        EGLDisplay d = OpenDisplay(error);
+        if (d == EGL_NO_DISPLAY) return false;
+        if (!eglBindAPI(EGL_OPENGL_API)) {
+            if (error) *error = "no usable OpenGL: EGL cannot bind the desktop OpenGL API";
+            return false;
+        }
+        EGLint profileBit = profile == Profile::Core ? EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT
+                                                     : EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT;
+        for (int minor : {5, 3, 1}) {
+            EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, minor,
+                                   EGL_CONTEXT_OPENGL_PROFILE_MASK, profileBit,
+                                   EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE,
+                                   profile == Profile::Core ? EGL_TRUE : EGL_FALSE, EGL_NONE};
+            hc.context = eglCreateContext(d, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
+            if (hc.context != EGL_NO_CONTEXT) break;
+        }
+        if (hc.context == EGL_NO_CONTEXT) {
+            if (error)
+                *error = std::string("no usable OpenGL: cannot create an OpenGL 4.1+ ") +
+                         (profile == Profile::Core ? "core" : "compatibility") + " context through EGL";
+            return false;
+        }
+        hc.display = d;
+    }
+    if (!eglMakeCurrent(hc.display, EGL_NO_SURFACE, EGL_NO_SURFACE, hc.context)) {
+        if (error) *error = "cannot make the headless OpenGL context current";
+        return false;
+    }
+    return true;
+}
+
+void ReleaseHeadlessContexts() {
+    if (sharedDisplay == EGL_NO_DISPLAY) return;
+    eglMakeCurrent(sharedDisplay, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    for (HeadlessContext &hc : contexts) {
+        if (hc.context != EGL_NO_CONTEXT) eglDestroyContext(hc.display, hc.context);
+        hc = HeadlessContext();
+    }
+    eglTerminate(sharedDisplay);
+    sharedDisplay = EGL_NO_DISPLAY;
+}
+
+OffscreenTarget::~OffscreenTarget() { Destroy(); }
+
+void OffscreenTarget::Destroy() {
+    GLuint fbos[] = {fbo, msaaFbo}, rbos[] = {color, depth, msaaColor, msaaDepth};
+    if (fbo || msaaFbo) glDeleteFramebuffers(2, fbos);
+    if (color || msaaColor) glDeleteRenderbuffers(4, rbos);
+    fbo = color = depth = msaaFbo = msaaColor = msaaDepth = 0;
+}
+
+// Makes a framebuffer with colour and depth renderbuffers of the given sample count.
+static void MakeFramebuffer(int w, int h, int samples, GLuint &fbo, GLuint &color, GLuint &depth) {
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glGenRenderbuffers(1, &color);
+    glBindRenderbuffer(GL_RENDERBUFFER, color);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    glGenRenderbuffers(1, &depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
+}
+
+bool OffscreenTarget::Create(int w, int h, int requestedSamples, std::string *error) {
+    Destroy();
+    GLint maxSize = 0, maxSamples = 0;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    if (w <= 0 || h <= 0 || w > maxSize || h > maxSize) {
+        if (error) *error = "size " + std::to_string(w) + "x" + std::to_string(h) + " is outside 1.." + std::to_string(maxSize);
+        return false;
+    }
+    width = w, height = h;
+    samples = std::max(0, std::min(requestedSamples, int(maxSamples)));  // llvmpipe allows 4, not 8
+    MakeFramebuffer(w, h, 0, fbo, color, depth);
+    if (samples > 0) MakeFramebuffer(w, h, samples, msaaFbo, msaaColor, msaaDepth);
+    GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        if (error) *error = "offscreen framebuffer incomplete (status 0x" + std::to_string(status) + ")";
+        Destroy();
+        return false;
+    }
+    return true;
+}
+
+Image OffscreenTarget::Read() const {
+    if (samples > 0) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
+        glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+    Image image(width, height);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+    return image;
+}
+
+bool RenderDemo(const RenderRequest &request, RenderResult &result, std::string *error) {
+    const DemoInfo *info = FindDemo(request.id);
+    if (!info) {
+        if (error) *error = "unknown demo '" + request.id + "' (abinitio list shows the ids)";
+        return false;
+    }
+    if (!info->HasVariant(request.variant)) {
+        if (error) *error = "demo '" + request.id + "' has no variant '" + request.variant + "'";
+        return false;
+    }
+    if (!MakeHeadlessContextCurrent(info->profile, error)) return false;
+    EnableDebugOutput();
+    while (glGetError() != GL_NO_ERROR) {}
+    ResetGLErrorCount();
+    OffscreenTarget target;
+    if (!target.Create(request.width, request.height, request.samples, error)) return false;
+    SetDefaultFramebuffer(target.DrawFramebuffer());
+    bool ok = true;
+    {
+        DemoRunner runner;
+        BindDefaultFramebuffer();
+        if (!runner.Start(*info, request.variant, request.width, request.height, error)) {
+            ok = false;
+        } else {
+            // A frame before each event, as a real loop would draw, so demos see consistent state.
+            for (const Event &e : request.events) {
+                if (e.time > request.time) break;
+                runner.Display(e.time);
+                runner.Dispatch(e);
+            }
+            runner.Display(request.time);
+            glFinish();
+            result.image = target.Read();
+        }
+    }
+    PrintGLErrors("after render");
+    result.glErrors = GLErrorCount();
+    SetDefaultFramebuffer(0);
+    return ok;
+}
+
+}  // namespace abinitio

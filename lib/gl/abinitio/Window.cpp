@@ -1,0 +1,258 @@
+#include "abinitio/Window.h"
+
+#include <GLFW/glfw3.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "abinitio/Clock.h"
+#include "abinitio/DemoRunner.h"
+#include "abinitio/Image.h"
+
+namespace abinitio {
+
+namespace {
+
+struct App {
+    GLFWwindow *window = nullptr;
+    Profile profile = Profile::Core;
+    DemoRunner runner;
+    Clock clock;
+    size_t index = 0;
+    int screenshots = 0;
+    std::string lastTitle;
+};
+
+App *app = nullptr;
+void InstallCallbacks(GLFWwindow *w);
+
+void GlfwError(int code, const char *description) { std::fprintf(stderr, "GLFW error 0x%x: %s\n", code, description); }
+
+// Opens a window with a context of the profile: core 4.5 forward-compatible, else 4.1, else 3.3.
+GLFWwindow *OpenWindow(Profile profile, int width, int height) {
+    struct Version {
+        int major, minor;
+    } versions[] = {{4, 5}, {4, 1}, {3, 3}};
+    for (Version v : versions) {
+        glfwDefaultWindowHints();
+        glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, v.major);
+        glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, v.minor);
+        glfwWindowHint(GLFW_SAMPLES, 4);
+        if (profile == Profile::Core) {
+            glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+            glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+        } else {
+            glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_COMPAT_PROFILE);
+        }
+        if (GLFWwindow *w = glfwCreateWindow(width, height, "abinitio", nullptr, nullptr)) return w;
+    }
+    return nullptr;
+}
+
+// The cursor in framebuffer pixels, y up.
+void CursorPosition(GLFWwindow *w, float &x, float &y) {
+    double cx, cy;
+    int ww, wh, fw, fh;
+    glfwGetCursorPos(w, &cx, &cy);
+    glfwGetWindowSize(w, &ww, &wh);
+    glfwGetFramebufferSize(w, &fw, &fh);
+    CursorToFramebuffer(cx, cy, ww, wh, fw, fh, x, y);
+}
+
+int Mods(GLFWwindow *w) {
+    int mods = 0;
+    if (glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS)
+        mods |= ModShift;
+    if (glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS)
+        mods |= ModControl;
+    return mods;
+}
+
+void PrintHelp() {
+    const DemoInfo *info = app->runner.info();
+    if (!info) return;
+    std::printf("\n%s — %s (book section %s)\n", info->id.c_str(), info->title.c_str(), info->section.c_str());
+    if (!info->keys.empty()) std::printf("  %s\n", info->keys.c_str());
+    for (const Variant &v : info->variants) std::printf("  variant %s: %s\n", v.name.c_str(), v.description.c_str());
+    std::printf("  app: PageUp/PageDown or arrows: other demo, Tab: next variant, F12: screenshot, H: help, Esc: quit\n");
+    std::fflush(stdout);
+}
+
+// Starts the demo at index, reopening the window when it needs another GL profile.
+bool StartDemo(size_t index, const std::string &variant) {
+    const DemoInfo &info = Demos()[index];
+    app->runner.Stop();
+    if (!app->window || info.profile != app->profile) {
+        int w = 800, h = 800;
+        if (app->window) {
+            glfwGetWindowSize(app->window, &w, &h);
+            glfwDestroyWindow(app->window);
+        }
+        app->window = OpenWindow(info.profile, w, h);
+        if (!app->window) {
+            std::fprintf(stderr, "abinitio: cannot open a window with an OpenGL %s context for %s\n",
+                         info.profile == Profile::Core ? "core" : "compatibility", info.id.c_str());
+            return false;
+        }
+        app->profile = info.profile;
+        glfwMakeContextCurrent(app->window);
+        glfwSwapInterval(1);
+        EnableDebugOutput();
+        InstallCallbacks(app->window);
+    }
+    app->index = index;
+    int fw, fh;
+    glfwGetFramebufferSize(app->window, &fw, &fh);
+    std::string error;
+    if (!app->runner.Start(info, variant, fw, fh, &error)) {
+        std::fprintf(stderr, "abinitio: %s\n", error.c_str());
+        return false;
+    }
+    if (!app->clock.IsFixed()) app->clock.Reset();
+    PrintHelp();
+    return true;
+}
+
+void Screenshot(const std::string &path) {
+    int fw, fh;
+    glfwGetFramebufferSize(app->window, &fw, &fh);
+    Image image(fw, fh);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+    std::string error;
+    if (WritePNG(path, image, &error))
+        std::printf("screenshot: %s\n", path.c_str());
+    else
+        std::fprintf(stderr, "abinitio: %s\n", error.c_str());
+}
+
+Event MakeEvent(EventType type) {
+    Event e;
+    e.type = type;
+    e.time = app->clock.Now();
+    CursorPosition(app->window, e.x, e.y);
+    e.mods = Mods(app->window);
+    return e;
+}
+
+void OnKey(GLFWwindow *w, int key, int scancode, int action, int mods) {
+    if (action == GLFW_RELEASE) return;
+    size_t n = Demos().size();
+    switch (key) {
+        case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(w, GLFW_TRUE); return;
+        case GLFW_KEY_PAGE_DOWN:
+        case GLFW_KEY_RIGHT:
+        case GLFW_KEY_DOWN: StartDemo((app->index + 1) % n, ""); return;
+        case GLFW_KEY_PAGE_UP:
+        case GLFW_KEY_LEFT:
+        case GLFW_KEY_UP: StartDemo((app->index + n - 1) % n, ""); return;
+        case GLFW_KEY_F12: app->runner.Display(app->clock.Now());
+            Screenshot("abinitio-" + app->runner.info()->id + "-" + std::to_string(++app->screenshots) + ".png");
+            return;
+        case GLFW_KEY_H: PrintHelp(); return;
+    }
+    Event e = MakeEvent(EventType::Key);
+    e.key = key;
+    e.mods = mods;
+    app->runner.Dispatch(e);
+}
+
+void OnMouseButton(GLFWwindow *w, int button, int action, int mods) {
+    Event e = MakeEvent(action == GLFW_PRESS ? EventType::Down : EventType::Up);
+    e.button = button;
+    e.mods = mods;
+    app->runner.Dispatch(e);
+}
+
+void OnCursor(GLFWwindow *w, double, double) { app->runner.Dispatch(MakeEvent(EventType::Move)); }
+
+void OnScroll(GLFWwindow *w, double, double dy) {
+    Event e = MakeEvent(EventType::Wheel);
+    e.spin = float(dy);
+    app->runner.Dispatch(e);
+}
+
+void OnFramebufferSize(GLFWwindow *w, int width, int height) { app->runner.Resize(width, height); }
+
+void InstallCallbacks(GLFWwindow *w) {
+    glfwSetKeyCallback(w, OnKey);
+    glfwSetMouseButtonCallback(w, OnMouseButton);
+    glfwSetCursorPosCallback(w, OnCursor);
+    glfwSetScrollCallback(w, OnScroll);
+    glfwSetFramebufferSizeCallback(w, OnFramebufferSize);
+}
+
+}  // namespace
+
+bool DisplayAvailable() {
+    const char *x = std::getenv("DISPLAY"), *wayland = std::getenv("WAYLAND_DISPLAY");
+    return (x && *x) || (wayland && *wayland);
+}
+
+int RunWindow(const WindowOptions &options) {
+    const auto &demos = Demos();
+    size_t start = 0;
+    if (!options.id.empty()) {
+        const DemoInfo *info = FindDemo(options.id);
+        if (!info) {
+            std::fprintf(stderr, "abinitio: unknown demo '%s' (abinitio list shows the ids)\n", options.id.c_str());
+            return 2;
+        }
+        if (!info->HasVariant(options.variant)) {
+            std::fprintf(stderr, "abinitio: demo '%s' has no variant '%s'\n", options.id.c_str(), options.variant.c_str());
+            return 2;
+        }
+        start = size_t(info - demos.data());
+    }
+    glfwSetErrorCallback(GlfwError);
+    if (!glfwInit()) {
+        std::fprintf(stderr, "abinitio: cannot start GLFW (no display?); try 'abinitio render' or 'abinitio gallery'\n");
+        return 1;
+    }
+    App state;
+    app = &state;
+    if (options.fixedTime >= 0) state.clock.Fix(options.fixedTime);
+    int code = 0;
+    {
+        // The first window gets the requested size; later ones keep the user's size.
+        state.profile = demos[start].profile;
+        state.window = OpenWindow(state.profile, options.width, options.height);
+        if (!state.window) {
+            std::fprintf(stderr, "abinitio: cannot open an OpenGL 4.1+ window\n");
+            glfwTerminate();
+            return 1;
+        }
+        glfwMakeContextCurrent(state.window);
+        glfwSwapInterval(options.frames > 0 ? 0 : 1);
+        EnableDebugOutput();
+        InstallCallbacks(state.window);
+        if (!StartDemo(start, options.variant)) code = 1;
+        for (int frame = 1; code == 0 && !glfwWindowShouldClose(state.window); frame++) {
+            int fw, fh;
+            glfwGetFramebufferSize(state.window, &fw, &fh);
+            if (fw > 0 && fh > 0) {  // minimised windows have a zero framebuffer: skip drawing
+                state.runner.Resize(fw, fh);
+                state.runner.Display(state.clock.Now());
+                bool last = options.frames > 0 && frame >= options.frames;
+                if (last && !options.screenshot.empty()) Screenshot(options.screenshot);
+                glfwSwapBuffers(state.window);
+                if (last) break;
+            }
+            std::string title = "abinitio — " + state.runner.Name() + " — " +
+                                (state.runner.info() ? state.runner.info()->title : "");
+            if (state.runner.demo() && !state.runner.demo()->Status().empty())
+                title += " — " + state.runner.demo()->Status();
+            if (title != state.lastTitle) glfwSetWindowTitle(state.window, (state.lastTitle = title).c_str());
+            glfwPollEvents();
+        }
+        state.runner.Stop();
+        glfwDestroyWindow(state.window);
+    }
+    glfwTerminate();
+    app = nullptr;
+    return code;
+}
+
+}  // namespace abinitio

@@ -1,0 +1,23 @@
+// Window.h: the windowed app (GLFW). It owns the loop: PageUp/PageDown or the arrow keys step
+// through the demos, Tab through a demo's variants, F12 saves a screenshot, H prints help, Esc quits.
+#pragma once
+#include <string>
+
+namespace abinitio {
+
+struct WindowOptions {
+    std::string id;         // demo to start with ("" for the first)
+    std::string variant;
+    int width = 800, height = 800;  // window size in screen coordinates
+    int frames = 0;                 // stop after this many frames (0: run until closed)
+    double fixedTime = -1;          // pin the demo clock (>= 0), e.g. to compare with a headless render
+    std::string screenshot;         // with frames: write the last frame to this PNG
+};
+
+// True when a window can be opened (a display is reachable).
+bool DisplayAvailable();
+
+// Runs demos in a window; returns a process exit code (0 ok, 1 failure) after printing why.
+int RunWindow(const WindowOptions &options);
+
+}  // namespace abinitio

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs the Debian packages abinitio needs (only those missing, saying which), then configures
+# and builds into build/ (incrementally on later runs). Sourced by run.sh and test.sh.
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD="${ABINITIO_BUILD_DIR:-$ROOT/build}"
+
+PACKAGES=(
+  cmake ninja-build g++ pkg-config             # toolchain
+  libglfw3-dev libepoxy-dev libegl-dev libgl-dev # window, GL loader, EGL
+  libegl-mesa0 libgl1-mesa-dri                  # Mesa's software OpenGL for headless rendering
+  libfreetype-dev libstb-dev                    # text, images
+  libgtest-dev libbenchmark-dev libglm-dev      # tests, benchmarks, the math oracle
+  xvfb                                          # the window smoke test
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "abinitio: installing missing Debian packages: ${missing[*]}" >&2
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+fi
+
+if [ ! -f "$BUILD/CMakeCache.txt" ]; then
+  cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >&2
+fi
+cmake --build "$BUILD" -j "$(nproc)" >&2

@@ -1,0 +1,19 @@
+# Three layers (magnum-style, named apart): cpu_tests need no GL; gl_tests render headless through
+# EGL (pixel probes, golden images, the registry walk, events); the window smoke test uses Xvfb.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB CPU_TEST_SOURCES CONFIGURE_DEPENDS cpu/*.cpp)
+add_executable(cpu_tests ${CPU_TEST_SOURCES})
+target_link_libraries(cpu_tests PRIVATE abinitio_core GTest::gtest_main)
+target_compile_definitions(cpu_tests PRIVATE ABINITIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(cpu_tests TEST_PREFIX "cpu." DISCOVERY_TIMEOUT 60)
+
+file(GLOB GL_TEST_SOURCES CONFIGURE_DEPENDS gl/*.cpp)
+add_executable(gl_tests ${GL_TEST_SOURCES})
+target_link_libraries(gl_tests PRIVATE abinitio_demos abinitio_gl GTest::gtest)
+target_compile_definitions(gl_tests PRIVATE ABINITIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           ABINITIO_TOOL="$<TARGET_FILE:abinitio>")
+add_dependencies(gl_tests abinitio)
+gtest_discover_tests(gl_tests TEST_PREFIX "gl." DISCOVERY_TIMEOUT 120
+                     PROPERTIES ENVIRONMENT "ABINITIO_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output")

@@ -1,0 +1,68 @@
+#include "Harness.h"
+
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace abinitio::test {
+
+std::set<std::string> &ProbedDemos() {
+    static std::set<std::string> ids;
+    return ids;
+}
+
+Image Render(const std::string &id, const std::string &variant, int width, int height, double time,
+             const std::string &events) {
+    RenderRequest r;
+    r.id = id, r.variant = variant, r.width = width, r.height = height, r.time = time;
+    std::string error;
+    if (!events.empty() && !ParseEvents(events, r.events, &error)) {
+        ADD_FAILURE() << "bad events script: " << error;
+        return Image();
+    }
+    RenderResult result;
+    if (!RenderDemo(r, result, &error)) {
+        ADD_FAILURE() << "cannot render " << id << ":" << variant << ": " << error;
+        return Image();
+    }
+    EXPECT_EQ(result.glErrors, 0) << id << ":" << variant << " raised GL errors";
+    return result.image;
+}
+
+Rgb Pixel(const Image &image, int x, int y) {
+    if (x < 0 || y < 0 || x >= image.width || y >= image.height) {
+        ADD_FAILURE() << "pixel (" << x << ", " << y << ") outside " << image.width << "x" << image.height;
+        return {-1000, -1000, -1000};
+    }
+    const uint8_t *p = image.At(x, y);
+    return {p[0], p[1], p[2]};
+}
+
+int Distance(Rgb a, Rgb b) { return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b); }
+
+bool Near(Rgb p, int r, int g, int b, int tolerance) {
+    return std::abs(p.r - r) <= tolerance && std::abs(p.g - g) <= tolerance && std::abs(p.b - b) <= tolerance;
+}
+
+double MeanDifference(const Image &a, const Image &b) {
+    if (a.width != b.width || a.height != b.height || a.Empty()) return 255;
+    double sum = 0;
+    for (size_t i = 0; i < a.pixels.size(); i++) sum += std::abs(int(a.pixels[i]) - int(b.pixels[i]));
+    return sum / double(a.pixels.size());
+}
+
+std::string OutputDir() {
+    const char *env = std::getenv("ABINITIO_TEST_OUTPUT");
+    std::string dir = env && *env ? env : "test-output";
+    mkdir(dir.c_str(), 0755);
+    return dir;
+}
+
+std::string SharedDir() {
+    std::string dir = std::string(ABINITIO_SOURCE_DIR) + "/../shared";
+    struct stat s;
+    return stat(dir.c_str(), &s) == 0 && S_ISDIR(s.st_mode) ? dir : "";
+}
+
+}  // namespace abinitio::test

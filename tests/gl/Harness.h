@@ -1,0 +1,45 @@
+// Harness.h: what GL tests share — rendering a demo headless, reading pixels, and the
+// PROBE_TEST macro, which also records that the demo has a probe (a registry test checks all do).
+#pragma once
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "abinitio/Headless.h"
+
+namespace abinitio::test {
+
+// Ids of demos that have at least one probe test.
+std::set<std::string> &ProbedDemos();
+struct ProbeRegistrar {
+    explicit ProbeRegistrar(const char *id) { ProbedDemos().insert(id); }
+};
+
+// Renders a demo; fails the test (and returns an empty image) on an error or any GL error.
+Image Render(const std::string &id, const std::string &variant = "", int width = 256, int height = 256,
+             double time = 0, const std::string &events = "");
+
+// A pixel as 0..255 channels, y from the bottom.
+struct Rgb {
+    int r, g, b;
+};
+Rgb Pixel(const Image &image, int x, int y);
+// Sum of absolute channel differences between two pixels.
+int Distance(Rgb a, Rgb b);
+// True when every channel is within tolerance of (r, g, b).
+bool Near(Rgb p, int r, int g, int b, int tolerance = 8);
+// Mean absolute channel difference between two same-size images (0..255).
+double MeanDifference(const Image &a, const Image &b);
+// Where test output (diff images, failed renders) goes: $ABINITIO_TEST_OUTPUT or ./test-output.
+std::string OutputDir();
+// The shared folder beside the project (../shared), or "" if it is absent.
+std::string SharedDir();
+
+}  // namespace abinitio::test
+
+// A probe test of a demo's picture: PROBE_TEST(chessboard, SquaresAlternate) { ... }
+// (the id's dashes become underscores in the test name; give the real id as a string).
+#define PROBE_TEST(DemoId, Name)                                                             \
+    static ::abinitio::test::ProbeRegistrar probe_registrar_##Name##_##__LINE__(DemoId);     \
+    TEST(Probe, Name)

@@ -1,0 +1,118 @@
+// Walks the demo registry: every demo and variant renders headless with zero GL errors and
+// shows something, every demo has a probe test, and every picture matches its golden image.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "Harness.h"
+
+namespace abinitio::test {
+namespace {
+
+struct DemoCase {
+    std::string id, variant;
+};
+
+void PrintTo(const DemoCase &c, std::ostream *os) { *os << c.id << (c.variant.empty() ? "" : ":" + c.variant); }
+
+std::vector<DemoCase> AllCases() {
+    std::vector<DemoCase> cases;
+    for (const DemoInfo &d : Demos()) {
+        cases.push_back({d.id, ""});
+        for (const Variant &v : d.variants) cases.push_back({d.id, v.name});
+    }
+    return cases;
+}
+
+std::string CaseName(const testing::TestParamInfo<DemoCase> &info) {
+    std::string name = info.param.id + (info.param.variant.empty() ? "" : "_" + info.param.variant);
+    for (char &c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return name;
+}
+
+class EveryDemo : public testing::TestWithParam<DemoCase> {};
+
+// Golden images are 128x128 renders at t = 1 s: small enough to keep in git, large enough to see.
+constexpr int kGoldenSize = 128;
+constexpr double kGoldenTime = 1.0;
+constexpr int kTolerance = 16;            // per channel, for other Mesa/LLVM versions and GPUs
+constexpr double kMaxFailingFraction = 0.01;
+
+std::string GoldenPath(const DemoCase &c) {
+    return std::string(ABINITIO_SOURCE_DIR) + "/tests/golden/" + c.id + (c.variant.empty() ? "" : "-" + c.variant) +
+           ".png";
+}
+
+TEST_P(EveryDemo, RendersWithoutGLErrors) {
+    Image image = Render(GetParam().id, GetParam().variant, 96, 64, 0.5);
+    ASSERT_FALSE(image.Empty());
+    // Not blank: a demo that draws nothing leaves one colour everywhere — unless it is all one colour by design.
+    bool uniformByDesign = GetParam().id == "clear" || GetParam().id == "clear-legacy";
+    Rgb first = Pixel(image, 0, 0);
+    bool varies = false;
+    for (int y = 0; y < image.height && !varies; y++)
+        for (int x = 0; x < image.width && !varies; x++) varies = Distance(Pixel(image, x, y), first) > 0;
+    EXPECT_TRUE(varies || uniformByDesign) << "the picture is a single colour";
+}
+
+// Set ABINITIO_UPDATE_GOLDEN=1 to rewrite the golden images deliberately (then look at each one).
+TEST_P(EveryDemo, MatchesGoldenImage) {
+    const DemoCase &c = GetParam();
+    Image actual = Render(c.id, c.variant, kGoldenSize, kGoldenSize, kGoldenTime);
+    ASSERT_FALSE(actual.Empty());
+    std::string path = GoldenPath(c), error;
+    const char *update = std::getenv("ABINITIO_UPDATE_GOLDEN");
+    if (update && *update == '1') {
+        ASSERT_TRUE(WritePNG(path, actual, &error)) << error;
+        std::printf("updated %s\n", path.c_str());
+        return;
+    }
+    Image expected;
+    ASSERT_TRUE(ReadImage(path, expected, &error))
+        << error << "\n(no golden image yet? run with ABINITIO_UPDATE_GOLDEN=1 and look at it)";
+    ImageDiff diff = CompareImages(actual, expected, kTolerance);
+    ASSERT_TRUE(diff.sameSize) << "golden " << path << " is " << expected.width << "x" << expected.height;
+    if (diff.failingFraction > kMaxFailingFraction) {
+        std::string base = OutputDir() + "/" + CaseName({c, 0});
+        WritePNG(base + "-actual.png", actual);
+        WritePNG(base + "-diff.png", diff.diff);
+        ADD_FAILURE() << c.id << ":" << c.variant << " differs from " << path << ": "
+                      << diff.failingFraction * 100 << "% of pixels off by more than " << kTolerance
+                      << " (max " << diff.maxDifference << "); see " << base << "-diff.png and -actual.png";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, EveryDemo, testing::ValuesIn(AllCases()), CaseName);
+
+TEST(Registry, EveryDemoHasAProbeTest) {
+    for (const DemoInfo &d : Demos())
+        EXPECT_TRUE(ProbedDemos().count(d.id)) << "demo '" << d.id << "' has no PROBE_TEST of what its picture shows";
+}
+
+TEST(Registry, IdsAreUniqueAndDescribed) {
+    std::set<std::string> ids;
+    for (const DemoInfo &d : Demos()) {
+        EXPECT_TRUE(ids.insert(d.id).second) << "duplicate id " << d.id;
+        EXPECT_FALSE(d.title.empty()) << d.id;
+        EXPECT_FALSE(d.section.empty()) << d.id;
+        EXPECT_GT(d.chapter, 0) << d.id;
+        for (const Variant &v : d.variants) EXPECT_FALSE(v.description.empty()) << d.id << ":" << v.name;
+    }
+}
+
+TEST(Registry, UnknownDemoOrVariantIsAnError) {
+    RenderRequest r;
+    RenderResult result;
+    std::string error;
+    r.id = "no-such-demo";
+    EXPECT_FALSE(RenderDemo(r, result, &error));
+    EXPECT_NE(error.find("no-such-demo"), std::string::npos) << error;
+    r.id = "chessboard", r.variant = "no-such-variant";
+    EXPECT_FALSE(RenderDemo(r, result, &error));
+    EXPECT_NE(error.find("no-such-variant"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace abinitio::test
