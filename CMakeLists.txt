@@ -30,6 +30,7 @@ target_include_directories(abinitio_gl PUBLIC lib/gl)
 target_link_libraries(abinitio_gl PUBLIC abinitio_core PkgConfig::EPOXY PkgConfig::GLFW PkgConfig::EGL
                       PkgConfig::FREETYPE)
 target_compile_definitions(abinitio_gl PUBLIC GLFW_INCLUDE_NONE)
+target_include_directories(abinitio_gl PRIVATE ${STB_INCLUDE_DIR})
 
 # --- demos: one file each, self-registering; an OBJECT library so no registration is dropped ---
 file(GLOB DEMO_SOURCES CONFIGURE_DEPENDS demos/*.cpp)

@@ -70,5 +70,24 @@ TEST(Probe, GradientVariantRisesWithXPlusY) {
     EXPECT_EQ(Distance(Pixel(image, 200, 50), Pixel(image, 50, 200)), 0) << "equal x+y, equal colour";
 }
 
+PROBE_TEST("info", InfoShowsTheRenderer) {
+    std::string text = GLInfoText();
+    std::string renderer = reinterpret_cast<const char *>(glGetString(GL_RENDERER));
+    EXPECT_NE(text.find("renderer:"), std::string::npos);
+    EXPECT_NE(text.find(renderer), std::string::npos) << text;
+    EXPECT_NE(text.find("max tessellation level:"), std::string::npos);
+    // The picture: light text on the dark background, more of it near the top (the title) than at the bottom.
+    Image image = Render("info", "", 400, 300);
+    ASSERT_FALSE(image.Empty());
+    auto textPixels = [&](int y0, int y1) {
+        int n = 0;
+        for (int y = y0; y < y1; y++)
+            for (int x = 0; x < image.width; x++) n += Pixel(image, x, y).r > 128;
+        return n;
+    };
+    EXPECT_GT(textPixels(260, 300), 50) << "no title text";
+    EXPECT_EQ(textPixels(0, 30), 0) << "text where the listing should have ended";
+}
+
 }  // namespace
 }  // namespace abinitio::test

@@ -60,6 +60,7 @@ TEST_P(EveryDemo, RendersWithoutGLErrors) {
 // Set ABINITIO_UPDATE_GOLDEN=1 to rewrite the golden images deliberately (then look at each one).
 TEST_P(EveryDemo, MatchesGoldenImage) {
     const DemoCase &c = GetParam();
+    if (FindDemo(c.id)->machineDependent) GTEST_SKIP() << c.id << " shows this driver's own strings";
     Image actual = Render(c.id, c.variant, kGoldenSize, kGoldenSize, kGoldenTime);
     ASSERT_FALSE(actual.Empty());
     std::string path = GoldenPath(c), error;

@@ -70,6 +70,7 @@ struct DemoInfo {
     std::string keys;      // help text: keys and mouse actions
     std::vector<Variant> variants;
     Profile profile = Profile::Core;
+    bool machineDependent = false;  // shows the driver's own strings: no golden image
     std::function<std::unique_ptr<Demo>()> create;
     bool HasVariant(const std::string &name) const;
 };

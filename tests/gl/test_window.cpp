@@ -1,0 +1,94 @@
+// The real window path: a GLFW window under Xvfb runs a demo for a few frames, and its
+// screenshot must match the headless render of the same demo, size and time.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "Harness.h"
+
+namespace abinitio::test {
+namespace {
+
+// Finds an executable on PATH.
+bool OnPath(const std::string &name) {
+    std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+    for (size_t start = 0, end; start <= path.size(); start = end + 1) {
+        end = path.find(':', start);
+        if (end == std::string::npos) end = path.size();
+        std::string file = path.substr(start, end - start) + "/" + name;
+        if (access(file.c_str(), X_OK) == 0) return true;
+    }
+    return false;
+}
+
+// An Xvfb server on a free display number, started with -noreset (without it, connections
+// made while the server resets after its last client fail now and then).
+class Xvfb {
+public:
+    bool Start() {
+        for (int n = 90 + getpid() % 100; n < 400; n += 7) {
+            std::string lock = "/tmp/.X" + std::to_string(n) + "-lock";
+            if (access(lock.c_str(), F_OK) == 0) continue;
+            pid = fork();
+            if (pid == 0) {
+                std::string d = ":" + std::to_string(n);
+                execlp("Xvfb", "Xvfb", d.c_str(), "-screen", "0", "640x480x24", "-noreset", "-nolisten", "tcp",
+                       (char *)nullptr);
+                _exit(127);
+            }
+            std::string socket = "/tmp/.X11-unix/X" + std::to_string(n);
+            for (int i = 0; i < 100; i++) {  // up to 5 s for the socket to appear
+                if (access(socket.c_str(), F_OK) == 0) {
+                    display = ":" + std::to_string(n);
+                    return true;
+                }
+                if (waitpid(pid, nullptr, WNOHANG) == pid) break;  // it died: try another number
+                usleep(50000);
+            }
+            Stop();
+        }
+        return false;
+    }
+    void Stop() {
+        if (pid > 0) {
+            kill(pid, SIGTERM);
+            waitpid(pid, nullptr, 0);
+        }
+        pid = -1;
+    }
+    ~Xvfb() { Stop(); }
+    std::string display;
+
+private:
+    pid_t pid = -1;
+};
+
+TEST(Window, ScreenshotMatchesHeadlessRender) {
+    if (!OnPath("Xvfb")) GTEST_SKIP() << "Xvfb is not installed (apt-get install xvfb), so no window can be tested";
+    Xvfb server;
+    ASSERT_TRUE(server.Start()) << "cannot start Xvfb";
+    std::string shot = OutputDir() + "/window-chessboard.png";
+    std::remove(shot.c_str());
+    std::string command = "DISPLAY=" + server.display + " " + ABINITIO_TOOL +
+                          " run chessboard --variant checker --size 200x160 --frames 5 --time 1 --screenshot " + shot +
+                          " > /dev/null";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    Image window, error;
+    std::string why;
+    ASSERT_TRUE(ReadImage(shot, window, &why)) << why;
+    Image headless = Render("chessboard", "checker", window.width, window.height, 1);
+    ASSERT_EQ(window.width, 200);
+    ASSERT_EQ(window.height, 160);
+    ImageDiff diff = CompareImages(window, headless, 8);
+    EXPECT_LT(diff.failingFraction, 0.001) << "window screenshot differs from the headless render; max "
+                                           << diff.maxDifference;
+}
+
+}  // namespace
+}  // namespace abinitio::test
