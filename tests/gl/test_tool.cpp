@@ -1,0 +1,112 @@
+// The abinitio command line: exit codes and messages for good and bad use.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "Harness.h"
+
+namespace abinitio::test {
+namespace {
+
+struct Result {
+    int code;
+    std::string output;  // stdout and stderr together
+};
+
+// Runs the tool with arguments through the shell.
+Result Tool(const std::string &args) {
+    std::string command = std::string(ABINITIO_TOOL) + " " + args + " 2>&1";
+    Result r{-1, ""};
+    FILE *pipe = popen(command.c_str(), "r");
+    if (!pipe) return r;
+    char buffer[4096];
+    for (size_t n; (n = fread(buffer, 1, sizeof(buffer), pipe)) > 0;) r.output.append(buffer, n);
+    int status = pclose(pipe);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+TEST(Tool, ListsDemosInBookOrder) {
+    Result r = Tool("list");
+    EXPECT_EQ(r.code, 0);
+    size_t clear = r.output.find("clear"), chess = r.output.find("chessboard");
+    ASSERT_NE(clear, std::string::npos) << r.output;
+    ASSERT_NE(chess, std::string::npos) << r.output;
+    EXPECT_LT(clear, chess);
+    EXPECT_NE(r.output.find("--variant checker"), std::string::npos);
+}
+
+TEST(Tool, HelpEverywhere) {
+    for (const char *command : {"--help", "list --help", "run --help", "render --help", "gallery --help", "info --help"}) {
+        Result r = Tool(command);
+        EXPECT_EQ(r.code, 0) << command;
+        EXPECT_NE(r.output.find("usage"), std::string::npos) << command << ": " << r.output;
+    }
+}
+
+TEST(Tool, BadUseExitsTwoWithAReason) {
+    struct Case {
+        const char *args, *says;
+    } cases[] = {{"frobnicate", "unknown command"},
+                 {"render nosuch --out x.png", "unknown demo 'nosuch'"},
+                 {"render chessboard --variant nope --out x.png", "no variant 'nope'"},
+                 {"render chessboard --size 0x5 --out x.png", "bad size"},
+                 {"render chessboard --size abc --out x.png", "bad size"},
+                 {"render chessboard --time -1 --out x.png", "bad time"},
+                 {"render chessboard", "--out"},
+                 {"render chessboard --out x.png --events '1 jump'", "jump"},
+                 {"render chessboard --bogus --out x.png", "unknown option --bogus"},
+                 {"run nosuch", "unknown demo"}};
+    for (const Case &c : cases) {
+        Result r = Tool(c.args);
+        EXPECT_EQ(r.code, 2) << c.args << ": " << r.output;
+        EXPECT_NE(r.output.find(c.says), std::string::npos) << c.args << ": " << r.output;
+    }
+    EXPECT_EQ(Tool("").code, 2);
+}
+
+TEST(Tool, UnwritableOutputExitsOneNamingThePath) {
+    Result r = Tool("render clear --size 16x16 --out /nonexistent-dir/x.png");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.output.find("/nonexistent-dir/x.png"), std::string::npos) << r.output;
+}
+
+TEST(Tool, RenderWritesThePictureItWasAskedFor) {
+    std::string out = OutputDir() + "/tool-render.png";
+    std::remove(out.c_str());
+    Result r = Tool("render chessboard --size 64x32 --time 1 --events '0.5 key Tab' --out " + out);
+    ASSERT_EQ(r.code, 0) << r.output;
+    Image image, expected = Render("chessboard", "checker", 64, 32, 1);
+    std::string error;
+    ASSERT_TRUE(ReadImage(out, image, &error)) << error;
+    EXPECT_EQ(image.width, 64);
+    EXPECT_EQ(image.height, 32);
+    EXPECT_EQ(MeanDifference(image, expected), 0) << "Tab should have selected the first variant, checker";
+}
+
+TEST(Tool, InfoNamesTheRenderer) {
+    Result r = Tool("info");
+    EXPECT_EQ(r.code, 0);
+    EXPECT_NE(r.output.find("renderer:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("GLSL version:"), std::string::npos) << r.output;
+}
+
+TEST(Tool, GalleryWritesAPageWithEveryDemo) {
+    std::string dir = OutputDir() + "/gallery";
+    Result r = Tool("gallery --size 32x32 --out " + dir);
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::ifstream page(dir + "/index.html");
+    ASSERT_TRUE(page) << r.output;
+    std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+    for (const DemoInfo &d : Demos()) {
+        EXPECT_NE(html.find(d.id + ".png"), std::string::npos) << d.id;
+        for (const Variant &v : d.variants) EXPECT_NE(html.find(d.id + "-" + v.name + ".png"), std::string::npos);
+    }
+    EXPECT_NE(r.output.find("[1/"), std::string::npos) << "no progress shown";
+}
+
+}  // namespace
+}  // namespace abinitio::test
