@@ -4,8 +4,10 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 
 #include "abinitio/Clock.h"
+#include "abinitio/DebugText.h"
 #include "abinitio/DemoRunner.h"
 #include "abinitio/Image.h"
 
@@ -21,6 +23,8 @@ struct App {
     size_t index = 0;
     int screenshots = 0;
     std::string lastTitle;
+    bool showHelp = false;
+    std::unique_ptr<DebugText> helpWriter;  // made per context, since GL objects are not shared
 };
 
 App *app = nullptr;
@@ -68,14 +72,29 @@ int Mods(GLFWwindow *w) {
     return mods;
 }
 
-void PrintHelp() {
+// The current demo's title, section, keys and variants, and the app's own keys.
+std::string HelpText() {
     const DemoInfo *info = app->runner.info();
-    if (!info) return;
-    std::printf("\n%s — %s (book section %s)\n", info->id.c_str(), info->title.c_str(), info->section.c_str());
-    if (!info->keys.empty()) std::printf("  %s\n", info->keys.c_str());
-    for (const Variant &v : info->variants) std::printf("  variant %s: %s\n", v.name.c_str(), v.description.c_str());
-    std::printf("  app: PageUp/PageDown or arrows: other demo, Tab: next variant, F12: screenshot, H: help, Esc: quit\n");
+    if (!info) return "";
+    std::string text = info->id + " - " + info->title + " (book section " + info->section + ")\n";
+    if (!info->keys.empty()) text += "  " + info->keys + "\n";
+    for (const Variant &v : info->variants) text += "  variant " + v.name + ": " + v.description + "\n";
+    text += "  app: PageUp/PageDown or arrows: other demo, Tab: next variant, F12: screenshot, H: help, Esc: quit\n";
+    return text;
+}
+
+void PrintHelp() {
+    std::printf("\n%s", HelpText().c_str());
     std::fflush(stdout);
+}
+
+// Draws the help text over the demo, with a dark shadow so it reads on any background.
+void DrawHelp(int width, int height) {
+    if (!app->helpWriter) app->helpWriter = std::make_unique<DebugText>();
+    float scale = width >= 800 ? 2 : 1.5f, y = height - 8;
+    std::string text = HelpText();
+    app->helpWriter->Draw(text, 9, y - 1, width, height, scale, vec3(0, 0, 0));
+    app->helpWriter->Draw(text, 8, y, width, height, scale, vec3(1, 1, 0.6f));
 }
 
 // Starts the demo at index, reopening the window when it needs another GL profile.
@@ -86,6 +105,7 @@ bool StartDemo(size_t index, const std::string &variant) {
         int w = 800, h = 800;
         if (app->window) {
             glfwGetWindowSize(app->window, &w, &h);
+            app->helpWriter.reset();  // while its context is still current
             glfwDestroyWindow(app->window);
         }
         app->window = OpenWindow(info.profile, w, h);
@@ -151,7 +171,10 @@ void OnKey(GLFWwindow *w, int key, int scancode, int action, int mods) {
         case GLFW_KEY_F12: app->runner.Display(app->clock.Now());
             Screenshot("abinitio-" + app->runner.info()->id + "-" + std::to_string(++app->screenshots) + ".png");
             return;
-        case GLFW_KEY_H: PrintHelp(); return;
+        case GLFW_KEY_H:
+            app->showHelp = !app->showHelp;
+            if (app->showHelp) PrintHelp();
+            return;
     }
     Event e = MakeEvent(EventType::Key);
     e.key = key;
@@ -235,6 +258,7 @@ int RunWindow(const WindowOptions &options) {
             if (fw > 0 && fh > 0) {  // minimised windows have a zero framebuffer: skip drawing
                 state.runner.Resize(fw, fh);
                 state.runner.Display(state.clock.Now());
+                if (state.showHelp && state.profile == Profile::Core) DrawHelp(fw, fh);
                 bool last = options.frames > 0 && frame >= options.frames;
                 if (last && !options.screenshot.empty()) Screenshot(options.screenshot);
                 glfwSwapBuffers(state.window);
@@ -248,6 +272,7 @@ int RunWindow(const WindowOptions &options) {
             glfwPollEvents();
         }
         state.runner.Stop();
+        state.helpWriter.reset();
         glfwDestroyWindow(state.window);
     }
     glfwTerminate();

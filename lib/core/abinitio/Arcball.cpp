@@ -1,0 +1,59 @@
+// Arcball.cpp: virtual-sphere rotation (chapter 21.7), in this library's column-vector convention.
+#include "abinitio/Arcball.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace abinitio {
+
+// Places the ball on screen.
+void Arcball::SetCenter(vec2 pixelCenter, float pixelRadius) {
+    center = pixelCenter;
+    radius = pixelRadius;
+}
+
+// Unit vector from the ball's centre toward the mouse, lifted onto the sphere (z toward the viewer).
+vec3 Arcball::BallV(vec2 mouse) const {
+    vec2 dif = mouse - center;
+    float d2 = dot(dif, dif), r2 = radius * radius;
+    if (radius <= 0 || d2 == 0) return {0, 0, 1};
+    // Outside the circle the point slides to the rim, so the rotation keeps following the mouse there.
+    if (d2 >= r2) return vec3(dif / std::sqrt(d2), 0);
+    return vec3(dif, std::sqrt(r2 - d2)) / radius;
+}
+
+// Remembers where the drag starts and the rotation and scale it starts from.
+void Arcball::Down(float x, float y, const mat4 &m) {
+    downV = BallV({x, y});
+    start = m;
+    startScale = MatrixScale(m);
+    qstart = Quaternion(m);
+    qdrag = Quaternion();
+    dragging = true;
+}
+
+// The rotation carrying the down vector to the current one, applied (in view space) after start's.
+mat4 Arcball::Drag(float x, float y) {
+    vec3 v1 = downV, v2 = BallV({x, y});
+    vec3 axis = cross(v1, v2);
+    // Parallel vectors: no rotation (and no axis to rotate about).
+    if (dot(axis, axis) > 1e-12f) {
+        float angle = std::acos(std::clamp(dot(v1, v2), -1.f, 1.f));
+        qdrag = Quaternion(axis, angle);
+    } else
+        qdrag = Quaternion();
+    mat4 m = start;
+    (qdrag * qstart).Normalize().SetMatrix(m, startScale);
+    return m;
+}
+
+// Ends the drag; GetQ and Rotation keep the last drag's result.
+void Arcball::Up() { dragging = false; }
+
+// Drag rotation times start rotation, as a pure rotation matrix.
+mat4 Arcball::Rotation() const {
+    Quaternion q = qdrag * qstart;
+    return q.Normalize().GetMatrix();
+}
+
+}  // namespace abinitio
