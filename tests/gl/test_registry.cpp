@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "Harness.h"
+#include "abinitio/DemoRunner.h"
 
 namespace abinitio::test {
 namespace {
@@ -113,6 +114,55 @@ TEST(Registry, UnknownDemoOrVariantIsAnError) {
     r.id = "chessboard", r.variant = "no-such-variant";
     EXPECT_FALSE(RenderDemo(r, result, &error));
     EXPECT_NE(error.find("no-such-variant"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace abinitio::test
+
+namespace abinitio::test {
+namespace {
+
+// A minimised window has a zero-size framebuffer: the demo keeps its last size and draws sanely.
+TEST(Runner, ZeroSizeResizeIsIgnored) {
+    std::string error;
+    ASSERT_TRUE(MakeHeadlessContextCurrent(Profile::Core, &error)) << error;
+    OffscreenTarget target;
+    ASSERT_TRUE(target.Create(64, 48, 0, &error)) << error;
+    SetDefaultFramebuffer(target.DrawFramebuffer());
+    ResetGLErrorCount();
+    {
+        DemoRunner runner;
+        ASSERT_TRUE(runner.Start(*FindDemo("chessboard"), "", 64, 48, &error)) << error;
+        runner.Resize(0, 0);
+        runner.Resize(0, 30);
+        EXPECT_EQ(runner.demo()->Width(), 64);
+        EXPECT_EQ(runner.demo()->Height(), 48);
+        runner.Display(0);
+        runner.Resize(32, 24);
+        EXPECT_EQ(runner.demo()->Width(), 32);
+    }
+    SetDefaultFramebuffer(0);
+    EXPECT_EQ(PrintGLErrors(), 0);
+    EXPECT_EQ(GLErrorCount(), 0);
+}
+
+// Tab steps through the variants and wraps back to the default; shift-Tab goes backwards.
+TEST(Runner, TabCyclesVariants) {
+    std::string error;
+    ASSERT_TRUE(MakeHeadlessContextCurrent(Profile::Core, &error)) << error;
+    DemoRunner runner;
+    ASSERT_TRUE(runner.Start(*FindDemo("chessboard"), "", 16, 16, &error)) << error;
+    Event tab;
+    tab.key = 258;  // GLFW_KEY_TAB
+    std::vector<std::string> seen;
+    for (int i = 0; i < 4; i++) {
+        runner.Dispatch(tab);
+        seen.push_back(runner.demo()->Variant());
+    }
+    EXPECT_EQ(seen, (std::vector<std::string>{"checker", "circles", "gradient", ""}));
+    tab.mods = ModShift;
+    runner.Dispatch(tab);
+    EXPECT_EQ(runner.demo()->Variant(), "gradient");
 }
 
 }  // namespace

@@ -91,7 +91,7 @@ void PrintHelp() {
 // Draws the help text over the demo, with a dark shadow so it reads on any background.
 void DrawHelp(int width, int height) {
     if (!app->helpWriter) app->helpWriter = std::make_unique<DebugText>();
-    float scale = width >= 800 ? 2 : 1.5f, y = height - 8;
+    float scale = width >= 1000 ? 2 : width >= 600 ? 1.5f : 1, y = height - 8;
     std::string text = HelpText();
     app->helpWriter->Draw(text, 9, y - 1, width, height, scale, vec3(0, 0, 0));
     app->helpWriter->Draw(text, 8, y, width, height, scale, vec3(1, 1, 0.6f));
