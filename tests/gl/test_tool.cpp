@@ -16,9 +16,9 @@ struct Result {
     std::string output;  // stdout and stderr together
 };
 
-// Runs the tool with arguments through the shell.
-Result Tool(const std::string &args) {
-    std::string command = std::string(ABINITIO_TOOL) + " " + args + " 2>&1";
+// Runs the tool with arguments through the shell, with optional environment assignments first.
+Result Tool(const std::string &args, const std::string &environment = "") {
+    std::string command = environment + std::string(ABINITIO_TOOL) + " " + args + " 2>&1";
     Result r{-1, ""};
     FILE *pipe = popen(command.c_str(), "r");
     if (!pipe) return r;
@@ -85,6 +85,15 @@ TEST(Tool, RenderWritesThePictureItWasAskedFor) {
     EXPECT_EQ(image.width, 64);
     EXPECT_EQ(image.height, 32);
     EXPECT_EQ(MeanDifference(image, expected), 0) << "Tab should have selected the first variant, checker";
+}
+
+// With no EGL vendor (glvnd told to load none) the tool says so and exits 1, never crashes.
+TEST(Tool, NoUsableOpenGLIsAClearError) {
+    for (const char *args : {"info", "render clear --size 8x8 --out /tmp/abinitio-never.png"}) {
+        Result r = Tool(args, "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json ");
+        EXPECT_EQ(r.code, 1) << args << ": " << r.output;
+        EXPECT_NE(r.output.find("no usable OpenGL"), std::string::npos) << args << ": " << r.output;
+    }
 }
 
 TEST(Tool, InfoNamesTheRenderer) {
