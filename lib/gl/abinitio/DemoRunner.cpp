@@ -9,6 +9,29 @@ GLuint DefaultFramebuffer() { return defaultFramebuffer; }
 void SetDefaultFramebuffer(GLuint fbo) { defaultFramebuffer = fbo; }
 void BindDefaultFramebuffer() { glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebuffer); }
 
+// Returns the context to OpenGL's defaults for the state demos commonly change, so one demo's
+// settings (depth test, culling, blending...) never leak into the next one on the same context.
+static void ResetGLState() {
+    glUseProgram(0);
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE0);
+    for (GLenum cap : {GL_DEPTH_TEST, GL_CULL_FACE, GL_BLEND, GL_SCISSOR_TEST, GL_STENCIL_TEST, GL_LINE_SMOOTH,
+                       GL_POLYGON_OFFSET_FILL, GL_PROGRAM_POINT_SIZE})
+        glDisable(cap);
+    glEnable(GL_MULTISAMPLE);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glBlendFunc(GL_ONE, GL_ZERO);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glLineWidth(1);
+    glClearColor(0, 0, 0, 0);
+    glClearDepth(1);
+}
+
 bool DemoRunner::Start(const DemoInfo &info, const std::string &variant, int width, int height,
                        std::string *error) {
     Stop();
@@ -17,6 +40,7 @@ bool DemoRunner::Start(const DemoInfo &info, const std::string &variant, int wid
         return false;
     }
     information = &info;
+    if (info.profile == Profile::Core) ResetGLState();
     current = info.create();
     current->variant = variant;
     current->width = width > 0 ? width : 1;

@@ -128,6 +128,14 @@ bool OffscreenTarget::Create(int w, int h, int requestedSamples, std::string *er
         Destroy();
         return false;
     }
+    // New renderbuffers hold undefined values: start from a cleared picture, as a window does.
+    glClearColor(0, 0, 0, 1);
+    glClearDepth(1);
+    for (GLuint f : {fbo, msaaFbo})
+        if (f) {
+            glBindFramebuffer(GL_FRAMEBUFFER, f);
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        }
     return true;
 }
 
