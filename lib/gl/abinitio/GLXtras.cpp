@@ -303,6 +303,8 @@ int PrintGLErrors(const char *title) {
 
 static void GLAPIENTRY DebugMessage(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length,
                                     const GLchar *message, const void *user) {
+    // Compile errors are reported by CompileShaderViaCode, with the source line; do not repeat them.
+    if (source == GL_DEBUG_SOURCE_SHADER_COMPILER) return;
     if (type == GL_DEBUG_TYPE_ERROR) {
         errorCount++;
         std::fprintf(stderr, "GL error: %s\n", message);
