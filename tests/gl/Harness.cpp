@@ -30,6 +30,13 @@ Image Render(const std::string &id, const std::string &variant, int width, int h
     return result.image;
 }
 
+bool ProfileAvailable(Profile profile, std::string *why) {
+    bool ok = MakeHeadlessContextCurrent(profile, why);
+    std::string ignored;
+    MakeHeadlessContextCurrent(Profile::Core, &ignored);  // tests expect the core context current
+    return ok;
+}
+
 Rgb Pixel(const Image &image, int x, int y) {
     if (x < 0 || y < 0 || x >= image.width || y >= image.height) {
         ADD_FAILURE() << "pixel (" << x << ", " << y << ") outside " << image.width << "x" << image.height;

@@ -20,6 +20,9 @@ struct ProbeRegistrar {
 Image Render(const std::string &id, const std::string &variant = "", int width = 256, int height = 256,
              double time = 0, const std::string &events = "");
 
+// True if a headless context of this profile can be made here; otherwise *why says what is missing.
+bool ProfileAvailable(Profile profile, std::string *why);
+
 // A pixel as 0..255 channels, y from the bottom.
 struct Rgb {
     int r, g, b;
@@ -37,6 +40,14 @@ std::string OutputDir();
 std::string SharedDir();
 
 }  // namespace abinitio::test
+
+// Skips the current test, with the reason, when the demo needs a profile this driver lacks.
+#define SKIP_UNLESS_DEMO_CAN_RUN(id)                                                          \
+    do {                                                                                      \
+        std::string why_;                                                                     \
+        const ::abinitio::DemoInfo *info_ = ::abinitio::FindDemo(id);                         \
+        if (info_ && !::abinitio::test::ProfileAvailable(info_->profile, &why_)) GTEST_SKIP() << why_; \
+    } while (0)
 
 // A probe test of a demo's picture: PROBE_TEST(chessboard, SquaresAlternate) { ... }
 // (the id's dashes become underscores in the test name; give the real id as a string).

@@ -16,7 +16,10 @@ void ExpectAllGreen(const Image &image) {
 
 PROBE_TEST("clear", ClearIsGreenEverywhere) { ExpectAllGreen(Render("clear", "", 300, 300)); }
 
-PROBE_TEST("clear-legacy", LegacyClearIsGreenEverywhere) { ExpectAllGreen(Render("clear-legacy", "", 300, 300)); }
+PROBE_TEST("clear-legacy", LegacyClearIsGreenEverywhere) {
+    SKIP_UNLESS_DEMO_CAN_RUN("clear-legacy");
+    ExpectAllGreen(Render("clear-legacy", "", 300, 300));
+}
 
 // The centre of square (col, row) of an 8x8 board in a w x h window.
 Rgb SquareCentre(const Image &image, int col, int row) {

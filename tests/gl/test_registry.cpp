@@ -47,6 +47,7 @@ std::string GoldenPath(const DemoCase &c) {
 }
 
 TEST_P(EveryDemo, RendersWithoutGLErrors) {
+    SKIP_UNLESS_DEMO_CAN_RUN(GetParam().id);
     Image image = Render(GetParam().id, GetParam().variant, 96, 64, 0.5);
     ASSERT_FALSE(image.Empty());
     // Not blank: a demo that draws nothing leaves one colour everywhere — unless it is all one colour by design.
@@ -62,6 +63,7 @@ TEST_P(EveryDemo, RendersWithoutGLErrors) {
 TEST_P(EveryDemo, MatchesGoldenImage) {
     const DemoCase &c = GetParam();
     if (FindDemo(c.id)->machineDependent) GTEST_SKIP() << c.id << " shows this driver's own strings";
+    SKIP_UNLESS_DEMO_CAN_RUN(c.id);
     Image actual = Render(c.id, c.variant, kGoldenSize, kGoldenSize, kGoldenTime);
     ASSERT_FALSE(actual.Empty());
     std::string path = GoldenPath(c), error;
