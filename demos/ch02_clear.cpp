@@ -51,4 +51,5 @@ private:
     Buffer vBuffer;
 };
 
-ABINITIO_DEMO(Clear, {.id = "clear", .chapter = 2, .section = "2.3", .title = "Clearing the screen with shaders"});
+ABINITIO_DEMO(Clear,
+              {.id = "clear", .chapter = 2, .section = "2.3", .title = "Clearing the screen with shaders"});

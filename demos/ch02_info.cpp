@@ -2,10 +2,10 @@
 // Shows what the OpenGL driver offers: vendor, renderer, GL and GLSL versions, profile and the
 // limits later chapters depend on (texture size, samples, tessellation level, geometry vertices).
 // `abinitio info` prints the same text. Keys: none.
+#include <algorithm>
+
 #include "abinitio/DebugText.h"
 #include "abinitio/Demo.h"
-
-#include <algorithm>
 
 using namespace abinitio;
 
@@ -23,12 +23,14 @@ public:
         float x = 6 * scale, y = Height() - 6 * scale, valueX = x + 150 * scale;
         writer.Draw("OpenGL on this machine", x, y, Width(), Height(), scale, vec3(1, 1, 0.5f));
         y -= 2 * line;
-        for (size_t start = 0, end; (end = text.find('\n', start)) != std::string::npos; start = end + 1, y -= line) {
+        for (size_t start = 0, end; (end = text.find('\n', start)) != std::string::npos;
+             start = end + 1, y -= line) {
             std::string row = text.substr(start, end - start);
             size_t colon = row.find(':');
             writer.Draw(row.substr(0, colon + 1), x, y, Width(), Height(), scale, vec3(0.7f, 0.8f, 1));
             size_t value = row.find_first_not_of(' ', colon + 1);
-            if (value != std::string::npos) writer.Draw(row.substr(value), valueX, y, Width(), Height(), scale);
+            if (value != std::string::npos)
+                writer.Draw(row.substr(value), valueX, y, Width(), Height(), scale);
         }
     }
 

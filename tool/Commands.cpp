@@ -50,11 +50,16 @@ bool ParseTime(const std::string &text, double &time) {
 std::string Html(const std::string &s) {
     std::string out;
     for (char c : s) {
-        if (c == '<') out += "&lt;";
-        else if (c == '>') out += "&gt;";
-        else if (c == '&') out += "&amp;";
-        else if (c == '"') out += "&quot;";
-        else out += c;
+        if (c == '<')
+            out += "&lt;";
+        else if (c == '>')
+            out += "&gt;";
+        else if (c == '&')
+            out += "&amp;";
+        else if (c == '"')
+            out += "&quot;";
+        else
+            out += c;
     }
     return out;
 }
@@ -64,7 +69,8 @@ std::string Html(const std::string &s) {
 bool ParseSize(const std::string &text, int &width, int &height) {
     int w = 0, h = 0;
     char x = 0, extra = 0;
-    if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X')) return false;
+    if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
+        return false;
     if (w <= 0 || h <= 0 || w > 16384 || h > 16384) return false;
     width = w, height = h;
     return true;
@@ -74,8 +80,10 @@ int List(const Args &args) {
     Options o(args, {}, {"--ids"});
     if (!o.error.empty()) return UsageError("list", o.error);
     if (o.help) {
-        std::puts("usage: abinitio list [--ids]\n  the demos in book order: id, chapter, section, title and variants;\n"
-                  "  --ids prints only 'id' and 'id:variant' lines (for scripts)");
+        std::puts(
+            "usage: abinitio list [--ids]\n  the demos in book order: id, chapter, section, title and "
+            "variants;\n"
+            "  --ids prints only 'id' and 'id:variant' lines (for scripts)");
         return 0;
     }
     for (const DemoInfo &d : Demos()) {
@@ -95,10 +103,13 @@ int Run(const Args &args) {
     Options o(args, {"--variant", "--size", "--frames", "--time", "--screenshot"});
     if (!o.error.empty()) return UsageError("run", o.error);
     if (o.help) {
-        std::puts("usage: abinitio run [ID] [--variant V] [--size WxH] [--frames N --screenshot FILE.png] [--time T]\n"
-                  "  opens a window on demo ID (default: the first). In the window: PageUp/PageDown or arrows\n"
-                  "  step through the demos, Tab through variants, F12 saves a screenshot, H prints help, Esc quits.\n"
-                  "  --frames N stops after N frames, --screenshot saves the last one, --time pins the clock.");
+        std::puts(
+            "usage: abinitio run [ID] [--variant V] [--size WxH] [--frames N --screenshot FILE.png] [--time "
+            "T]\n"
+            "  opens a window on demo ID (default: the first). In the window: PageUp/PageDown or arrows\n"
+            "  step through the demos, Tab through variants, F12 saves a screenshot, H prints help, Esc "
+            "quits.\n"
+            "  --frames N stops after N frames, --screenshot saves the last one, --time pins the clock.");
         return 0;
     }
     WindowOptions w;
@@ -113,7 +124,9 @@ int Run(const Args &args) {
         return UsageError("run", "bad time '" + o.Get("--time") + "'");
     w.screenshot = o.Get("--screenshot");
     if (!DisplayAvailable()) {
-        std::fprintf(stderr, "abinitio run: no display (DISPLAY is not set); use 'abinitio render' or 'abinitio gallery'\n");
+        std::fprintf(
+            stderr,
+            "abinitio run: no display (DISPLAY is not set); use 'abinitio render' or 'abinitio gallery'\n");
         return 1;
     }
     return RunWindow(w);
@@ -124,7 +137,8 @@ int Render(const Args &args) {
     if (!o.error.empty()) return UsageError("render", o.error);
     if (o.help) {
         std::puts(
-            "usage: abinitio render ID --out FILE.png [--size WxH] [--time T] [--variant V] [--events SCRIPT]\n"
+            "usage: abinitio render ID --out FILE.png [--size WxH] [--time T] [--variant V] [--events "
+            "SCRIPT]\n"
             "  renders demo ID headless at time T seconds (default 0) and size WxH (default 512x512).\n"
             "  SCRIPT is a file, or inline text with ';' between events, one event each:\n"
             "    TIME down X Y [left|right|middle] [shift] [ctrl] [alt]   TIME move X Y   TIME up X Y\n"
@@ -145,7 +159,8 @@ int Render(const Args &args) {
         return UsageError("render", "bad time '" + o.Get("--time") + "', expected seconds >= 0");
     if (o.Has("--samples")) r.samples = std::atoi(o.Get("--samples").c_str());
     std::string error;
-    if (o.Has("--events") && !LoadEvents(o.Get("--events"), r.events, &error)) return UsageError("render", error);
+    if (o.Has("--events") && !LoadEvents(o.Get("--events"), r.events, &error))
+        return UsageError("render", error);
     RenderResult result;
     if (!RenderDemo(r, result, &error)) {
         std::fprintf(stderr, "abinitio render: %s\n", error.c_str());
@@ -155,7 +170,8 @@ int Render(const Args &args) {
         std::fprintf(stderr, "abinitio render: %s\n", error.c_str());
         return 1;
     }
-    if (result.glErrors) std::fprintf(stderr, "abinitio render: %d GL errors while rendering\n", result.glErrors);
+    if (result.glErrors)
+        std::fprintf(stderr, "abinitio render: %d GL errors while rendering\n", result.glErrors);
     return result.glErrors ? 1 : 0;
 }
 
@@ -163,9 +179,10 @@ int Gallery(const Args &args) {
     Options o(args, {"--out", "--size", "--time"});
     if (!o.error.empty()) return UsageError("gallery", o.error);
     if (o.help) {
-        std::puts("usage: abinitio gallery [--out DIR] [--size WxH] [--time T]\n"
-                  "  renders every demo and variant headless (default 256x256 at T = 1 s) into DIR\n"
-                  "  (default ./gallery) and writes DIR/index.html; prints the page's path.");
+        std::puts(
+            "usage: abinitio gallery [--out DIR] [--size WxH] [--time T]\n"
+            "  renders every demo and variant headless (default 256x256 at T = 1 s) into DIR\n"
+            "  (default ./gallery) and writes DIR/index.html; prints the page's path.");
         return 0;
     }
     std::string dir = o.Get("--out", "gallery");
@@ -188,8 +205,11 @@ int Gallery(const Args &args) {
     }
     std::string html =
         "<!doctype html>\n<meta charset=\"utf-8\">\n<title>abinitio gallery</title>\n"
-        "<style>body{font-family:sans-serif;background:#222;color:#ddd}figure{display:inline-block;margin:8px;"
-        "width:" + std::to_string(w) + "px;vertical-align:top}img{border:1px solid #555}figcaption{font-size:13px}"
+        "<style>body{font-family:sans-serif;background:#222;color:#ddd}figure{display:inline-block;margin:"
+        "8px;"
+        "width:" +
+        std::to_string(w) +
+        "px;vertical-align:top}img{border:1px solid #555}figcaption{font-size:13px}"
         "small{color:#999}</style>\n<h1>abinitio — the demos of <i>Computer Graphics: Implementation and "
         "Explanation</i></h1>\n";
     int failures = 0, index = 0;
@@ -227,8 +247,10 @@ int Info(const Args &args) {
     Options o(args, {}, {"--compat"});
     if (!o.error.empty()) return UsageError("info", o.error);
     if (o.help) {
-        std::puts("usage: abinitio info [--compat]\n  vendor, renderer, GL and GLSL versions, profile and limits of the\n"
-                  "  headless OpenGL context (core profile; --compat for the compatibility profile)");
+        std::puts(
+            "usage: abinitio info [--compat]\n  vendor, renderer, GL and GLSL versions, profile and limits "
+            "of the\n"
+            "  headless OpenGL context (core profile; --compat for the compatibility profile)");
         return 0;
     }
     std::string error;

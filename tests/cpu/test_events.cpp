@@ -10,9 +10,10 @@ using namespace abinitio;
 TEST(Events, ParsesEveryActionWithModifiers) {
     std::vector<Event> events;
     std::string error;
-    ASSERT_TRUE(ParseEvents("0.5 down 10 20 right shift\n0.6 move 30 40 # drag\n0.7 up 30 40;"
-                            "1 wheel -2 ctrl; 1.5 key F shift\n2 key PageDown",
-                            events, &error))
+    ASSERT_TRUE(
+        ParseEvents("0.5 down 10 20 right shift\n0.6 move 30 40 # drag\n0.7 up 30 40;"
+                    "1 wheel -2 ctrl; 1.5 key F shift\n2 key PageDown",
+                    events, &error))
         << error;
     ASSERT_EQ(events.size(), 6u);
     EXPECT_EQ(events[0].type, EventType::Down);
@@ -66,9 +67,9 @@ TEST(Events, LoadNamesAMissingFile) {
 TEST(Events, KeyNames) {
     EXPECT_EQ(KeyFromName("a"), 'A');
     EXPECT_EQ(KeyFromName("7"), '7');
-    EXPECT_EQ(KeyFromName("F1"), 290);    // GLFW_KEY_F1
-    EXPECT_EQ(KeyFromName("f12"), 301);   // GLFW_KEY_F12
-    EXPECT_EQ(KeyFromName("Tab"), 258);   // GLFW_KEY_TAB
+    EXPECT_EQ(KeyFromName("F1"), 290);   // GLFW_KEY_F1
+    EXPECT_EQ(KeyFromName("f12"), 301);  // GLFW_KEY_F12
+    EXPECT_EQ(KeyFromName("Tab"), 258);  // GLFW_KEY_TAB
     EXPECT_EQ(KeyFromName("pageup"), 266);
     EXPECT_EQ(KeyFromName("F13"), -1);
     EXPECT_EQ(KeyFromName("nonsense"), -1);

@@ -42,15 +42,15 @@ std::string SharedDir();
 }  // namespace abinitio::test
 
 // Skips the current test, with the reason, when the demo needs a profile this driver lacks.
-#define SKIP_UNLESS_DEMO_CAN_RUN(id)                                                          \
-    do {                                                                                      \
-        std::string why_;                                                                     \
-        const ::abinitio::DemoInfo *info_ = ::abinitio::FindDemo(id);                         \
+#define SKIP_UNLESS_DEMO_CAN_RUN(id)                                                                   \
+    do {                                                                                               \
+        std::string why_;                                                                              \
+        const ::abinitio::DemoInfo *info_ = ::abinitio::FindDemo(id);                                  \
         if (info_ && !::abinitio::test::ProfileAvailable(info_->profile, &why_)) GTEST_SKIP() << why_; \
     } while (0)
 
 // A probe test of a demo's picture: PROBE_TEST(chessboard, SquaresAlternate) { ... }
 // (the id's dashes become underscores in the test name; give the real id as a string).
-#define PROBE_TEST(DemoId, Name)                                                             \
-    static ::abinitio::test::ProbeRegistrar probe_registrar_##Name##_##__LINE__(DemoId);     \
+#define PROBE_TEST(DemoId, Name)                                                         \
+    static ::abinitio::test::ProbeRegistrar probe_registrar_##Name##_##__LINE__(DemoId); \
     TEST(Probe, Name)

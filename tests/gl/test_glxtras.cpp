@@ -29,7 +29,9 @@ void main() { gl_Position = vec4(point, 0, 1); }
 )";
 
 TEST_F(ShaderErrors, CompileErrorNamesStageLineAndSource) {
-    const char *pixel = "#version 410 core\nout vec4 pColor;\nvoid main() {\n    pColor = vec4(1, 0, 0, 1) + undefinedThing;\n}\n";
+    const char *pixel =
+        "#version 410 core\nout vec4 pColor;\nvoid main() {\n    pColor = vec4(1, 0, 0, 1) + "
+        "undefinedThing;\n}\n";
     EXPECT_EQ(LinkProgramViaCode(&vertex, &pixel), 0u);
     ASSERT_EQ(messages.size(), 1u);
     const std::string &m = messages[0];
@@ -41,7 +43,8 @@ TEST_F(ShaderErrors, CompileErrorNamesStageLineAndSource) {
 
 TEST_F(ShaderErrors, FailedLinkReturnsZero) {
     // Compiles, but the function is declared and never defined: only the link can fail.
-    const char *pixel = "#version 410 core\nout vec4 pColor;\nvec4 Missing();\nvoid main() { pColor = Missing(); }\n";
+    const char *pixel =
+        "#version 410 core\nout vec4 pColor;\nvec4 Missing();\nvoid main() { pColor = Missing(); }\n";
     EXPECT_EQ(LinkProgramViaCode(&vertex, &pixel), 0u);
     ASSERT_EQ(messages.size(), 1u);
     EXPECT_NE(messages[0].find("link"), std::string::npos) << messages[0];
@@ -111,7 +114,8 @@ void main() {
 TEST(GLXtras, MissingUniformIsReportedOnceAndReturnsFalse) {
     std::string error;
     ASSERT_TRUE(MakeHeadlessContextCurrent(Profile::Core, &error)) << error;
-    const char *pixel = "#version 410 core\nuniform float used;\nout vec4 pColor;\nvoid main() { pColor = vec4(used); }\n";
+    const char *pixel =
+        "#version 410 core\nuniform float used;\nout vec4 pColor;\nvoid main() { pColor = vec4(used); }\n";
     Program program(LinkProgramViaCode(&vertex, &pixel));
     ASSERT_TRUE(program);
     testing::internal::CaptureStderr();
@@ -131,7 +135,8 @@ TEST(GLXtras, GLErrorsAreCountedAndPrinted) {
     std::string error;
     ASSERT_TRUE(MakeHeadlessContextCurrent(Profile::Core, &error)) << error;
     EnableDebugOutput();
-    while (glGetError() != GL_NO_ERROR) {}
+    while (glGetError() != GL_NO_ERROR) {
+    }
     ResetGLErrorCount();
     testing::internal::CaptureStderr();
     glEnable(0xFFFF);  // GL_INVALID_ENUM

@@ -15,7 +15,9 @@ struct DemoCase {
     std::string id, variant;
 };
 
-void PrintTo(const DemoCase &c, std::ostream *os) { *os << c.id << (c.variant.empty() ? "" : ":" + c.variant); }
+void PrintTo(const DemoCase &c, std::ostream *os) {
+    *os << c.id << (c.variant.empty() ? "" : ":" + c.variant);
+}
 
 std::vector<DemoCase> AllCases() {
     std::vector<DemoCase> cases;
@@ -38,19 +40,20 @@ class EveryDemo : public testing::TestWithParam<DemoCase> {};
 // Golden images are 128x128 renders at t = 1 s: small enough to keep in git, large enough to see.
 constexpr int kGoldenSize = 128;
 constexpr double kGoldenTime = 1.0;
-constexpr int kTolerance = 16;            // per channel, for other Mesa/LLVM versions and GPUs
+constexpr int kTolerance = 16;  // per channel, for other Mesa/LLVM versions and GPUs
 constexpr double kMaxFailingFraction = 0.01;
 
 std::string GoldenPath(const DemoCase &c) {
-    return std::string(ABINITIO_SOURCE_DIR) + "/tests/golden/" + c.id + (c.variant.empty() ? "" : "-" + c.variant) +
-           ".png";
+    return std::string(ABINITIO_SOURCE_DIR) + "/tests/golden/" + c.id +
+           (c.variant.empty() ? "" : "-" + c.variant) + ".png";
 }
 
 TEST_P(EveryDemo, RendersWithoutGLErrors) {
     SKIP_UNLESS_DEMO_CAN_RUN(GetParam().id);
     Image image = Render(GetParam().id, GetParam().variant, 96, 64, 0.5);
     ASSERT_FALSE(image.Empty());
-    // Not blank: a demo that draws nothing leaves one colour everywhere — unless it is all one colour by design.
+    // Not blank: a demo that draws nothing leaves one colour everywhere — unless it is all one colour by
+    // design.
     bool uniformByDesign = GetParam().id == "clear" || GetParam().id == "clear-legacy";
     Rgb first = Pixel(image, 0, 0);
     bool varies = false;
@@ -92,7 +95,8 @@ INSTANTIATE_TEST_SUITE_P(Registry, EveryDemo, testing::ValuesIn(AllCases()), Cas
 
 TEST(Registry, EveryDemoHasAProbeTest) {
     for (const DemoInfo &d : Demos())
-        EXPECT_TRUE(ProbedDemos().count(d.id)) << "demo '" << d.id << "' has no PROBE_TEST of what its picture shows";
+        EXPECT_TRUE(ProbedDemos().count(d.id))
+            << "demo '" << d.id << "' has no PROBE_TEST of what its picture shows";
 }
 
 TEST(Registry, IdsAreUniqueAndDescribed) {

@@ -1,6 +1,5 @@
 // The abinitio command line: exit codes and messages for good and bad use.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -40,7 +39,8 @@ TEST(Tool, ListsDemosInBookOrder) {
 }
 
 TEST(Tool, HelpEverywhere) {
-    for (const char *command : {"--help", "list --help", "run --help", "render --help", "gallery --help", "info --help"}) {
+    for (const char *command :
+         {"--help", "list --help", "run --help", "render --help", "gallery --help", "info --help"}) {
         Result r = Tool(command);
         EXPECT_EQ(r.code, 0) << command;
         EXPECT_NE(r.output.find("usage"), std::string::npos) << command << ": " << r.output;
@@ -112,7 +112,8 @@ TEST(Tool, GalleryWritesAPageWithEveryDemo) {
     std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
     for (const DemoInfo &d : Demos()) {
         EXPECT_NE(html.find(d.id + ".png"), std::string::npos) << d.id;
-        for (const Variant &v : d.variants) EXPECT_NE(html.find(d.id + "-" + v.name + ".png"), std::string::npos);
+        for (const Variant &v : d.variants)
+            EXPECT_NE(html.find(d.id + "-" + v.name + ".png"), std::string::npos);
     }
     EXPECT_NE(r.output.find("[1/"), std::string::npos) << "no progress shown";
 }

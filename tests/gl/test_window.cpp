@@ -1,7 +1,6 @@
 // The real window path: a GLFW window under Xvfb runs a demo for a few frames, and its
 // screenshot must match the headless render of the same demo, size and time.
 #include <gtest/gtest.h>
-
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -38,8 +37,8 @@ public:
             pid = fork();
             if (pid == 0) {
                 std::string d = ":" + std::to_string(n);
-                execlp("Xvfb", "Xvfb", d.c_str(), "-screen", "0", "640x480x24", "-noreset", "-nolisten", "tcp",
-                       (char *)nullptr);
+                execlp("Xvfb", "Xvfb", d.c_str(), "-screen", "0", "640x480x24", "-noreset", "-nolisten",
+                       "tcp", (char *)nullptr);
                 _exit(127);
             }
             std::string socket = "/tmp/.X11-unix/X" + std::to_string(n);
@@ -70,14 +69,16 @@ private:
 };
 
 TEST(Window, ScreenshotMatchesHeadlessRender) {
-    if (!OnPath("Xvfb")) GTEST_SKIP() << "Xvfb is not installed (apt-get install xvfb), so no window can be tested";
+    if (!OnPath("Xvfb"))
+        GTEST_SKIP() << "Xvfb is not installed (apt-get install xvfb), so no window can be tested";
     Xvfb server;
     ASSERT_TRUE(server.Start()) << "cannot start Xvfb";
     std::string shot = OutputDir() + "/window-chessboard.png";
     std::remove(shot.c_str());
-    std::string command = "DISPLAY=" + server.display + " " + ABINITIO_TOOL +
-                          " run chessboard --variant checker --size 200x160 --frames 5 --time 1 --screenshot " + shot +
-                          " > /dev/null";
+    std::string command =
+        "DISPLAY=" + server.display + " " + ABINITIO_TOOL +
+        " run chessboard --variant checker --size 200x160 --frames 5 --time 1 --screenshot " + shot +
+        " > /dev/null";
     ASSERT_EQ(std::system(command.c_str()), 0) << command;
     Image window, error;
     std::string why;
@@ -86,8 +87,8 @@ TEST(Window, ScreenshotMatchesHeadlessRender) {
     ASSERT_EQ(window.width, 200);
     ASSERT_EQ(window.height, 160);
     ImageDiff diff = CompareImages(window, headless, 8);
-    EXPECT_LT(diff.failingFraction, 0.001) << "window screenshot differs from the headless render; max "
-                                           << diff.maxDifference;
+    EXPECT_LT(diff.failingFraction, 0.001)
+        << "window screenshot differs from the headless render; max " << diff.maxDifference;
 }
 
 }  // namespace

@@ -17,10 +17,10 @@ int KeyFromName(const std::string &name) {
         if (c == '=' || c == '-' || c == ',' || c == '.' || c == '/' || c == '[' || c == ']') return c;
     }
     static const std::map<std::string, int> named = {
-        {"space", GLFW_KEY_SPACE},      {"tab", GLFW_KEY_TAB},         {"enter", GLFW_KEY_ENTER},
-        {"escape", GLFW_KEY_ESCAPE},    {"up", GLFW_KEY_UP},           {"down", GLFW_KEY_DOWN},
-        {"left", GLFW_KEY_LEFT},        {"right", GLFW_KEY_RIGHT},     {"pageup", GLFW_KEY_PAGE_UP},
-        {"pagedown", GLFW_KEY_PAGE_DOWN}, {"home", GLFW_KEY_HOME},     {"end", GLFW_KEY_END},
+        {"space", GLFW_KEY_SPACE},         {"tab", GLFW_KEY_TAB},      {"enter", GLFW_KEY_ENTER},
+        {"escape", GLFW_KEY_ESCAPE},       {"up", GLFW_KEY_UP},        {"down", GLFW_KEY_DOWN},
+        {"left", GLFW_KEY_LEFT},           {"right", GLFW_KEY_RIGHT},  {"pageup", GLFW_KEY_PAGE_UP},
+        {"pagedown", GLFW_KEY_PAGE_DOWN},  {"home", GLFW_KEY_HOME},    {"end", GLFW_KEY_END},
         {"backspace", GLFW_KEY_BACKSPACE}, {"delete", GLFW_KEY_DELETE}};
     std::string lower = name;
     for (char &c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
@@ -34,13 +34,20 @@ int KeyFromName(const std::string &name) {
 
 // Applies one trailing word (a modifier or a button name); false if the word means nothing.
 static bool ApplyWord(const std::string &word, Event &e) {
-    if (word == "shift") e.mods |= ModShift;
-    else if (word == "ctrl" || word == "control") e.mods |= ModControl;
-    else if (word == "alt") e.mods |= ModAlt;
-    else if (word == "left") e.button = MouseLeft;
-    else if (word == "right") e.button = MouseRight;
-    else if (word == "middle") e.button = MouseMiddle;
-    else return false;
+    if (word == "shift")
+        e.mods |= ModShift;
+    else if (word == "ctrl" || word == "control")
+        e.mods |= ModControl;
+    else if (word == "alt")
+        e.mods |= ModAlt;
+    else if (word == "left")
+        e.button = MouseLeft;
+    else if (word == "right")
+        e.button = MouseRight;
+    else if (word == "middle")
+        e.button = MouseMiddle;
+    else
+        return false;
     return true;
 }
 
@@ -87,7 +94,8 @@ bool ParseEvents(const std::string &text, std::vector<Event> &events, std::strin
             events.push_back(e);
         }
     }
-    std::stable_sort(events.begin(), events.end(), [](const Event &a, const Event &b) { return a.time < b.time; });
+    std::stable_sort(events.begin(), events.end(),
+                     [](const Event &a, const Event &b) { return a.time < b.time; });
     return true;
 }
 

@@ -18,8 +18,8 @@ struct Event {
     double time = 0;
     EventType type = EventType::Key;
     float x = 0, y = 0;
-    float spin = 0;   // wheel
-    int key = 0;      // GLFW key code
+    float spin = 0;  // wheel
+    int key = 0;     // GLFW key code
     int button = MouseLeft;
     int mods = 0;
 };

@@ -27,9 +27,9 @@ bool ReadImage(const std::string &path, Image &image, std::string *error = nullp
 // The result of comparing two images channel by channel.
 struct ImageDiff {
     bool sameSize = false;
-    int maxDifference = 0;        // largest channel difference (0..255)
-    double failingFraction = 0;   // fraction of pixels with a channel difference above the tolerance
-    Image diff;                   // the differing pixels in red over a dimmed copy of the expected image
+    int maxDifference = 0;       // largest channel difference (0..255)
+    double failingFraction = 0;  // fraction of pixels with a channel difference above the tolerance
+    Image diff;                  // the differing pixels in red over a dimmed copy of the expected image
 };
 
 // Compares actual with expected; a pixel fails when any channel differs by more than tolerance.

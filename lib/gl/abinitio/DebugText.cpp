@@ -45,12 +45,14 @@ bool DebugText::Build() {
     return true;
 }
 
-void DebugText::Draw(const std::string &text, float x, float y, int width, int height, float scale, vec3 color) {
+void DebugText::Draw(const std::string &text, float x, float y, int width, int height, float scale,
+                     vec3 color) {
     if (text.empty() || width <= 0 || height <= 0) return;
     if (!program && !Build()) return;
     // About 270 bytes of vertices per character is stb_easy_font's documented worst case.
     std::vector<char> buffer(text.size() * 300 + 1024);
-    int quads = stb_easy_font_print(0, 0, const_cast<char *>(text.c_str()), nullptr, buffer.data(), int(buffer.size()));
+    int quads = stb_easy_font_print(0, 0, const_cast<char *>(text.c_str()), nullptr, buffer.data(),
+                                    int(buffer.size()));
     if (quads <= 0) return;
     // Quads become two triangles each: core profile has no GL_QUADS.
     std::vector<GLuint> indices;
@@ -61,7 +63,8 @@ void DebugText::Draw(const std::string &text, float x, float y, int width, int h
     glBindBuffer(GL_ARRAY_BUFFER, vbo);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(quads) * 4 * sizeof(EasyVertex), buffer.data(), GL_STREAM_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(GLuint)), indices.data(), GL_STREAM_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(GLuint)), indices.data(),
+                 GL_STREAM_DRAW);
     VertexAttribPointer(program, "point", 2, sizeof(EasyVertex), (void *)0);
     glUseProgram(program);
     SetUniform(program, "origin", vec2(x, y));

@@ -33,7 +33,8 @@ static bool SectionLess(const std::string &a, const std::string &b) {
 DemoRegistrar::DemoRegistrar(DemoInfo info) {
     auto &table = Table();
     for (const DemoInfo &d : table)
-        if (d.id == info.id) std::fprintf(stderr, "abinitio: demo id '%s' registered twice\n", info.id.c_str());
+        if (d.id == info.id)
+            std::fprintf(stderr, "abinitio: demo id '%s' registered twice\n", info.id.c_str());
     table.push_back(std::move(info));
     std::stable_sort(table.begin(), table.end(), [](const DemoInfo &a, const DemoInfo &b) {
         if (a.chapter != b.chapter) return a.chapter < b.chapter;

@@ -63,11 +63,11 @@ struct Variant {
 
 // What the registry knows of a demo.
 struct DemoInfo {
-    std::string id;        // short name used on the command line, e.g. "chessboard"
+    std::string id;  // short name used on the command line, e.g. "chessboard"
     int chapter = 0;
-    std::string section;   // book section, e.g. "2.4"
+    std::string section;  // book section, e.g. "2.4"
     std::string title;
-    std::string keys;      // help text: keys and mouse actions
+    std::string keys;  // help text: keys and mouse actions
     std::vector<Variant> variants;
     Profile profile = Profile::Core;
     bool machineDependent = false;  // shows the driver's own strings: no golden image
@@ -86,11 +86,11 @@ struct DemoRegistrar {
 };
 
 // Registers demo class T under info; put it at the end of the demo's file.
-#define ABINITIO_DEMO(T, ...)                                                   \
-    static ::abinitio::DemoRegistrar abinitio_registrar_##T([] {                \
-        ::abinitio::DemoInfo info = __VA_ARGS__;                                \
+#define ABINITIO_DEMO(T, ...)                                                  \
+    static ::abinitio::DemoRegistrar abinitio_registrar_##T([] {               \
+        ::abinitio::DemoInfo info = __VA_ARGS__;                               \
         info.create = [] { return std::unique_ptr<::abinitio::Demo>(new T); }; \
-        return info;                                                            \
+        return info;                                                           \
     }())
 
 }  // namespace abinitio

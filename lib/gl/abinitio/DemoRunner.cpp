@@ -17,8 +17,8 @@ static void ResetGLState() {
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     glBindTexture(GL_TEXTURE_2D, 0);
     glActiveTexture(GL_TEXTURE0);
-    for (GLenum cap : {GL_DEPTH_TEST, GL_CULL_FACE, GL_BLEND, GL_SCISSOR_TEST, GL_STENCIL_TEST, GL_LINE_SMOOTH,
-                       GL_POLYGON_OFFSET_FILL, GL_PROGRAM_POINT_SIZE})
+    for (GLenum cap : {GL_DEPTH_TEST, GL_CULL_FACE, GL_BLEND, GL_SCISSOR_TEST, GL_STENCIL_TEST,
+                       GL_LINE_SMOOTH, GL_POLYGON_OFFSET_FILL, GL_PROGRAM_POINT_SIZE})
         glDisable(cap);
     glEnable(GL_MULTISAMPLE);
     glDepthFunc(GL_LESS);
@@ -46,7 +46,8 @@ bool DemoRunner::Start(const DemoInfo &info, const std::string &variant, int wid
     current->width = width > 0 ? width : 1;
     current->height = height > 0 ? height : 1;
     if (!current->Init()) {
-        if (error) *error = info.id + ": " + (current->error.empty() ? "initialisation failed" : current->error);
+        if (error)
+            *error = info.id + ": " + (current->error.empty() ? "initialisation failed" : current->error);
         current.reset();
         return false;
     }
@@ -79,10 +80,18 @@ void DemoRunner::Dispatch(const Event &e) {
     if (!current) return;
     current->now = e.time;
     switch (e.type) {
-        case EventType::Down: current->MouseButton(e.x, e.y, e.button, true, e.mods); break;
-        case EventType::Up: current->MouseButton(e.x, e.y, e.button, false, e.mods); break;
-        case EventType::Move: current->MouseMove(e.x, e.y, e.mods); break;
-        case EventType::Wheel: current->MouseWheel(e.spin, e.mods); break;
+        case EventType::Down:
+            current->MouseButton(e.x, e.y, e.button, true, e.mods);
+            break;
+        case EventType::Up:
+            current->MouseButton(e.x, e.y, e.button, false, e.mods);
+            break;
+        case EventType::Move:
+            current->MouseMove(e.x, e.y, e.mods);
+            break;
+        case EventType::Wheel:
+            current->MouseWheel(e.spin, e.mods);
+            break;
         case EventType::Key:
             if (e.key == GLFW_KEY_TAB && !information->variants.empty())
                 StepVariant(e.mods & ModShift ? -1 : 1);

@@ -32,12 +32,18 @@ void Report(const std::string &message) {
 
 const char *StageName(GLint type) {
     switch (type) {
-        case GL_VERTEX_SHADER: return "vertex shader";
-        case GL_TESS_CONTROL_SHADER: return "tessellation control shader";
-        case GL_TESS_EVALUATION_SHADER: return "tessellation evaluation shader";
-        case GL_GEOMETRY_SHADER: return "geometry shader";
-        case GL_FRAGMENT_SHADER: return "pixel (fragment) shader";
-        case GL_COMPUTE_SHADER: return "compute shader";
+        case GL_VERTEX_SHADER:
+            return "vertex shader";
+        case GL_TESS_CONTROL_SHADER:
+            return "tessellation control shader";
+        case GL_TESS_EVALUATION_SHADER:
+            return "tessellation evaluation shader";
+        case GL_GEOMETRY_SHADER:
+            return "geometry shader";
+        case GL_FRAGMENT_SHADER:
+            return "pixel (fragment) shader";
+        case GL_COMPUTE_SHADER:
+            return "compute shader";
     }
     return "shader";
 }
@@ -86,7 +92,8 @@ GLuint Compile(const char *code, GLint type, const std::string &origin) {
     std::string log(size_t(length > 0 ? length : 1), '\0');
     glGetShaderInfoLog(shader, length, nullptr, log.data());
     glDeleteShader(shader);
-    Report(std::string("cannot compile ") + StageName(type) + origin + ":\n" + AnnotateLog(log.c_str(), code));
+    Report(std::string("cannot compile ") + StageName(type) + origin + ":\n" +
+           AnnotateLog(log.c_str(), code));
     return 0;
 }
 
@@ -101,10 +108,14 @@ bool ReadFile(const char *filename, std::string &text) {
 
 }  // namespace
 
-void SetShaderErrorHandler(void (*handler)(const std::string &)) { errorHandler = handler ? handler : PrintToStderr; }
+void SetShaderErrorHandler(void (*handler)(const std::string &)) {
+    errorHandler = handler ? handler : PrintToStderr;
+}
 const std::string &LastShaderError() { return lastError; }
 
-GLuint CompileShaderViaCode(const char **code, GLint type) { return Compile(code ? *code : nullptr, type, ""); }
+GLuint CompileShaderViaCode(const char **code, GLint type) {
+    return Compile(code ? *code : nullptr, type, "");
+}
 GLuint CompileShaderViaCode(const char *code, GLint type) { return Compile(code, type, ""); }
 
 GLuint CompileShaderViaFile(const char *filename, GLint type) {
@@ -157,7 +168,8 @@ GLuint LinkProgramViaCode(const char **vCode, const char **tcsCode, const char *
         s.id = CompileShaderViaCode(s.code, s.type);
         ok = ok && s.id;
     }
-    GLuint program = ok ? LinkProgram(stages[0].id, stages[1].id, stages[2].id, stages[3].id, stages[4].id) : 0;
+    GLuint program =
+        ok ? LinkProgram(stages[0].id, stages[1].id, stages[2].id, stages[3].id, stages[4].id) : 0;
     for (Stage &s : stages)
         if (s.id) glDeleteShader(s.id);
     return program;
@@ -276,19 +288,27 @@ GLint VertexAttribPointer(GLuint program, const char *name, GLint ncomponents, G
     return location;
 }
 
-GLint VertexAttribPointer(GLuint program, const char *name, GLint ncomponents, GLsizei stride, size_t offset) {
+GLint VertexAttribPointer(GLuint program, const char *name, GLint ncomponents, GLsizei stride,
+                          size_t offset) {
     return VertexAttribPointer(program, name, ncomponents, stride, reinterpret_cast<const void *>(offset));
 }
 
 static const char *ErrorName(GLenum e) {
     switch (e) {
-        case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
-        case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
-        case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
-        case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
-        case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
-        case GL_STACK_OVERFLOW: return "GL_STACK_OVERFLOW";
-        case GL_STACK_UNDERFLOW: return "GL_STACK_UNDERFLOW";
+        case GL_INVALID_ENUM:
+            return "GL_INVALID_ENUM";
+        case GL_INVALID_VALUE:
+            return "GL_INVALID_VALUE";
+        case GL_INVALID_OPERATION:
+            return "GL_INVALID_OPERATION";
+        case GL_INVALID_FRAMEBUFFER_OPERATION:
+            return "GL_INVALID_FRAMEBUFFER_OPERATION";
+        case GL_OUT_OF_MEMORY:
+            return "GL_OUT_OF_MEMORY";
+        case GL_STACK_OVERFLOW:
+            return "GL_STACK_OVERFLOW";
+        case GL_STACK_UNDERFLOW:
+            return "GL_STACK_UNDERFLOW";
     }
     return "unknown GL error";
 }
@@ -296,7 +316,8 @@ static const char *ErrorName(GLenum e) {
 int PrintGLErrors(const char *title) {
     int n = 0;
     for (GLenum e; (e = glGetError()) != GL_NO_ERROR && n < 100; n++)
-        std::fprintf(stderr, "%s%s%s (0x%x)\n", title ? title : "", title ? ": " : "GL error: ", ErrorName(e), e);
+        std::fprintf(stderr, "%s%s%s (0x%x)\n", title ? title : "", title ? ": " : "GL error: ", ErrorName(e),
+                     e);
     errorCount += n;
     return n;
 }

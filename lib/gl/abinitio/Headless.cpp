@@ -33,7 +33,9 @@ EGLDisplay OpenDisplay(std::string *error) {
     }
     EGLint major = 0, minor = 0;
     if (d == EGL_NO_DISPLAY || !eglInitialize(d, &major, &minor)) {
-        if (error) *error = "no usable OpenGL: EGL has no surfaceless or device display (install Mesa's libegl-mesa0)";
+        if (error)
+            *error =
+                "no usable OpenGL: EGL has no surfaceless or device display (install Mesa's libegl-mesa0)";
         return EGL_NO_DISPLAY;
     }
     return sharedDisplay = d;
@@ -53,10 +55,15 @@ bool MakeHeadlessContextCurrent(Profile profile, std::string *error) {
         EGLint profileBit = profile == Profile::Core ? EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT
                                                      : EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT;
         for (int minor : {5, 3, 1}) {
-            EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, minor,
-                                   EGL_CONTEXT_OPENGL_PROFILE_MASK, profileBit,
+            EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                   4,
+                                   EGL_CONTEXT_MINOR_VERSION,
+                                   minor,
+                                   EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                   profileBit,
                                    EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE,
-                                   profile == Profile::Core ? EGL_TRUE : EGL_FALSE, EGL_NONE};
+                                   profile == Profile::Core ? EGL_TRUE : EGL_FALSE,
+                                   EGL_NONE};
             hc.context = eglCreateContext(d, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
             if (hc.context != EGL_NO_CONTEXT) break;
         }
@@ -115,7 +122,9 @@ bool OffscreenTarget::Create(int w, int h, int requestedSamples, std::string *er
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
     if (w <= 0 || h <= 0 || w > maxSize || h > maxSize) {
-        if (error) *error = "size " + std::to_string(w) + "x" + std::to_string(h) + " is outside 1.." + std::to_string(maxSize);
+        if (error)
+            *error = "size " + std::to_string(w) + "x" + std::to_string(h) + " is outside 1.." +
+                     std::to_string(maxSize);
         return false;
     }
     width = w, height = h;
@@ -164,7 +173,8 @@ bool RenderDemo(const RenderRequest &request, RenderResult &result, std::string 
     }
     if (!MakeHeadlessContextCurrent(info->profile, error)) return false;
     EnableDebugOutput();
-    while (glGetError() != GL_NO_ERROR) {}
+    while (glGetError() != GL_NO_ERROR) {
+    }
     ResetGLErrorCount();
     OffscreenTarget target;
     if (!target.Create(request.width, request.height, request.samples, error)) return false;

@@ -30,7 +30,9 @@ struct App {
 App *app = nullptr;
 void InstallCallbacks(GLFWwindow *w);
 
-void GlfwError(int code, const char *description) { std::fprintf(stderr, "GLFW error 0x%x: %s\n", code, description); }
+void GlfwError(int code, const char *description) {
+    std::fprintf(stderr, "GLFW error 0x%x: %s\n", code, description);
+}
 
 // Opens a window with a context of the profile: core 4.5 forward-compatible, else 4.1, else 3.3.
 GLFWwindow *OpenWindow(Profile profile, int width, int height) {
@@ -67,7 +69,8 @@ int Mods(GLFWwindow *w) {
     int mods = 0;
     if (glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS)
         mods |= ModShift;
-    if (glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS)
+    if (glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
+        glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS)
         mods |= ModControl;
     return mods;
 }
@@ -79,7 +82,9 @@ std::string HelpText() {
     std::string text = info->id + " - " + info->title + " (book section " + info->section + ")\n";
     if (!info->keys.empty()) text += "  " + info->keys + "\n";
     for (const Variant &v : info->variants) text += "  variant " + v.name + ": " + v.description + "\n";
-    text += "  app: PageUp/PageDown or arrows: other demo, Tab: next variant, F12: screenshot, H: help, Esc: quit\n";
+    text +=
+        "  app: PageUp/PageDown or arrows: other demo, Tab: next variant, F12: screenshot, H: help, Esc: "
+        "quit\n";
     return text;
 }
 
@@ -161,15 +166,23 @@ void OnKey(GLFWwindow *w, int key, int scancode, int action, int mods) {
     if (action == GLFW_RELEASE) return;
     size_t n = Demos().size();
     switch (key) {
-        case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(w, GLFW_TRUE); return;
+        case GLFW_KEY_ESCAPE:
+            glfwSetWindowShouldClose(w, GLFW_TRUE);
+            return;
         case GLFW_KEY_PAGE_DOWN:
         case GLFW_KEY_RIGHT:
-        case GLFW_KEY_DOWN: StartDemo((app->index + 1) % n, ""); return;
+        case GLFW_KEY_DOWN:
+            StartDemo((app->index + 1) % n, "");
+            return;
         case GLFW_KEY_PAGE_UP:
         case GLFW_KEY_LEFT:
-        case GLFW_KEY_UP: StartDemo((app->index + n - 1) % n, ""); return;
-        case GLFW_KEY_F12: app->runner.Display(app->clock.Now());
-            Screenshot("abinitio-" + app->runner.info()->id + "-" + std::to_string(++app->screenshots) + ".png");
+        case GLFW_KEY_UP:
+            StartDemo((app->index + n - 1) % n, "");
+            return;
+        case GLFW_KEY_F12:
+            app->runner.Display(app->clock.Now());
+            Screenshot("abinitio-" + app->runner.info()->id + "-" + std::to_string(++app->screenshots) +
+                       ".png");
             return;
         case GLFW_KEY_H:
             app->showHelp = !app->showHelp;
@@ -220,18 +233,22 @@ int RunWindow(const WindowOptions &options) {
     if (!options.id.empty()) {
         const DemoInfo *info = FindDemo(options.id);
         if (!info) {
-            std::fprintf(stderr, "abinitio: unknown demo '%s' (abinitio list shows the ids)\n", options.id.c_str());
+            std::fprintf(stderr, "abinitio: unknown demo '%s' (abinitio list shows the ids)\n",
+                         options.id.c_str());
             return 2;
         }
         if (!info->HasVariant(options.variant)) {
-            std::fprintf(stderr, "abinitio: demo '%s' has no variant '%s'\n", options.id.c_str(), options.variant.c_str());
+            std::fprintf(stderr, "abinitio: demo '%s' has no variant '%s'\n", options.id.c_str(),
+                         options.variant.c_str());
             return 2;
         }
         start = size_t(info - demos.data());
     }
     glfwSetErrorCallback(GlfwError);
     if (!glfwInit()) {
-        std::fprintf(stderr, "abinitio: cannot start GLFW (no display?); try 'abinitio render' or 'abinitio gallery'\n");
+        std::fprintf(
+            stderr,
+            "abinitio: cannot start GLFW (no display?); try 'abinitio render' or 'abinitio gallery'\n");
         return 1;
     }
     App state;

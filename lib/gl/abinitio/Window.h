@@ -6,7 +6,7 @@
 namespace abinitio {
 
 struct WindowOptions {
-    std::string id;         // demo to start with ("" for the first)
+    std::string id;  // demo to start with ("" for the first)
     std::string variant;
     int width = 800, height = 800;  // window size in screen coordinates
     int frames = 0;                 // stop after this many frames (0: run until closed)
