@@ -93,13 +93,21 @@ void PrintHelp() {
     std::fflush(stdout);
 }
 
-// Draws the help text over the demo, with a dark shadow so it reads on any background.
-void DrawHelp(int width, int height) {
+// Draws the help text (when asked for) and the demo's status line (e.g. a shader error) over the
+// demo, each with a dark shadow so it reads on any background.
+void DrawOverlay(int width, int height) {
+    std::string status = app->runner.demo() ? app->runner.demo()->Status() : "";
+    if (!app->showHelp && status.empty()) return;
     if (!app->helpWriter) app->helpWriter = std::make_unique<DebugText>();
-    float scale = width >= 1000 ? 2 : width >= 600 ? 1.5f : 1, y = height - 8;
-    std::string text = HelpText();
-    app->helpWriter->Draw(text, 9, y - 1, width, height, scale, vec3(0, 0, 0));
-    app->helpWriter->Draw(text, 8, y, width, height, scale, vec3(1, 1, 0.6f));
+    float scale = width >= 1000 ? 2 : width >= 600 ? 1.5f : 1;
+    auto draw = [&](const std::string &text, float y, vec3 color) {
+        app->helpWriter->Draw(text, 9, y - 1, width, height, scale, vec3(0, 0, 0));
+        app->helpWriter->Draw(text, 8, y, width, height, scale, color);
+    };
+    BindDefaultFramebuffer();
+    glViewport(0, 0, width, height);
+    if (app->showHelp) draw(HelpText(), height - 8, vec3(1, 1, .6f));
+    if (!status.empty()) draw(status, 8 + DebugText::LineHeight(scale), vec3(1, .4f, .3f));
 }
 
 // Starts the demo at index, reopening the window when it needs another GL profile.
@@ -275,7 +283,7 @@ int RunWindow(const WindowOptions &options) {
             if (fw > 0 && fh > 0) {  // minimised windows have a zero framebuffer: skip drawing
                 state.runner.Resize(fw, fh);
                 state.runner.Display(state.clock.Now());
-                if (state.showHelp && state.profile == Profile::Core) DrawHelp(fw, fh);
+                if (state.profile == Profile::Core) DrawOverlay(fw, fh);
                 bool last = options.frames > 0 && frame >= options.frames;
                 if (last && !options.screenshot.empty()) Screenshot(options.screenshot);
                 glfwSwapBuffers(state.window);
