@@ -19,7 +19,9 @@ public:
     GLHandle(const GLHandle &) = delete;
     GLHandle &operator=(const GLHandle &) = delete;
     ~GLHandle() { Reset(); }
-    operator GLuint() const { return id; }
+    // Only a named handle converts: a temporary's object would be deleted at the end of the statement.
+    operator GLuint() const & { return id; }
+    operator GLuint() const && = delete;
     GLuint Id() const { return id; }
     explicit operator bool() const { return id != 0; }
     // Deletes the current object and takes ownership of newId.

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "abinitio/DemoRunner.h"
+#include "abinitio/Text.h"
 
 namespace abinitio {
 
@@ -86,7 +87,11 @@ void ReleaseHeadlessContexts() {
     if (sharedDisplay == EGL_NO_DISPLAY) return;
     eglMakeCurrent(sharedDisplay, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     for (HeadlessContext &hc : contexts) {
-        if (hc.context != EGL_NO_CONTEXT) eglDestroyContext(hc.display, hc.context);
+        if (hc.context == EGL_NO_CONTEXT) continue;
+        // Forget this context's fonts first: a later context may get the same EGLContext handle.
+        if (eglMakeCurrent(hc.display, EGL_NO_SURFACE, EGL_NO_SURFACE, hc.context)) ReleaseTextResources();
+        eglMakeCurrent(hc.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        eglDestroyContext(hc.display, hc.context);
         hc = HeadlessContext();
     }
     eglTerminate(sharedDisplay);
