@@ -12,6 +12,7 @@ PACKAGES=(
   libegl-mesa0 libgl1-mesa-dri                  # Mesa's software OpenGL for headless rendering
   libfreetype-dev libstb-dev                    # text, images
   libgtest-dev libbenchmark-dev libglm-dev      # tests, benchmarks, the math oracle
+  libtinyobjloader-dev                          # OBJ reader benchmark peer and test oracle
   xvfb                                          # the window smoke test
 )
 
