@@ -100,16 +100,18 @@ int List(const Args &args) {
 }
 
 int Run(const Args &args) {
-    Options o(args, {"--variant", "--size", "--frames", "--time", "--screenshot"});
+    Options o(args, {"--variant", "--size", "--frames", "--time", "--screenshot", "--events"});
     if (!o.error.empty()) return UsageError("run", o.error);
     if (o.help) {
         std::puts(
-            "usage: abinitio run [ID] [--variant V] [--size WxH] [--frames N --screenshot FILE.png] [--time "
-            "T]\n"
+            "usage: abinitio run [ID] [--variant V] [--size WxH] [--frames N --screenshot FILE.png]\n"
+            "                        [--time T] [--events SCRIPT]\n"
             "  opens a window on demo ID (default: the first). In the window: PageUp/PageDown or arrows\n"
-            "  step through the demos, Tab through variants, F12 saves a screenshot, H prints help, Esc "
+            "  step through the demos, Tab through variants, F12 saves a screenshot, H shows help, Esc "
             "quits.\n"
-            "  --frames N stops after N frames, --screenshot saves the last one, --time pins the clock.");
+            "  --frames N stops after N frames, --screenshot saves the last one, --time pins the clock,\n"
+            "  --events plays a script (as for render; app keys such as PageDown work too), one event a "
+            "frame.");
         return 0;
     }
     WindowOptions w;
@@ -123,6 +125,9 @@ int Run(const Args &args) {
     if (o.Has("--time") && !ParseTime(o.Get("--time"), w.fixedTime))
         return UsageError("run", "bad time '" + o.Get("--time") + "'");
     w.screenshot = o.Get("--screenshot");
+    std::string error;
+    if (o.Has("--events") && !LoadEvents(o.Get("--events"), w.events, &error))
+        return UsageError("run", error);
     if (!DisplayAvailable()) {
         std::fprintf(
             stderr,

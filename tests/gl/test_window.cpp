@@ -68,27 +68,54 @@ private:
     pid_t pid = -1;
 };
 
+// Runs the tool's window on a fresh Xvfb with the arguments and returns its screenshot.
+Image WindowScreenshot(const std::string &name, const std::string &args) {
+    Image shot;
+    if (!OnPath("Xvfb")) return shot;
+    Xvfb server;
+    if (!server.Start()) {
+        ADD_FAILURE() << "cannot start Xvfb";
+        return shot;
+    }
+    std::string file = OutputDir() + "/window-" + name + ".png", why;
+    std::remove(file.c_str());
+    std::string command = "DISPLAY=" + server.display + " " + ABINITIO_TOOL + " run " + args +
+                          " --screenshot " + file + " > /dev/null";
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+    EXPECT_TRUE(ReadImage(file, shot, &why)) << why;
+    return shot;
+}
+
+// The window's screenshot equals the headless render of the same demo, variant, size and time.
+void ExpectSameAsHeadless(const Image &window, const std::string &id, const std::string &variant) {
+    ASSERT_EQ(window.width, 200);
+    ASSERT_EQ(window.height, 160);
+    Image headless = Render(id, variant, window.width, window.height, 1);
+    ImageDiff diff = CompareImages(window, headless, 8);
+    EXPECT_LT(diff.failingFraction, 0.001) << "window screenshot differs from the headless render of " << id
+                                           << ":" << variant << "; max " << diff.maxDifference;
+}
+
 TEST(Window, ScreenshotMatchesHeadlessRender) {
     if (!OnPath("Xvfb"))
         GTEST_SKIP() << "Xvfb is not installed (apt-get install xvfb), so no window can be tested";
-    Xvfb server;
-    ASSERT_TRUE(server.Start()) << "cannot start Xvfb";
-    std::string shot = OutputDir() + "/window-chessboard.png";
-    std::remove(shot.c_str());
-    std::string command =
-        "DISPLAY=" + server.display + " " + ABINITIO_TOOL +
-        " run chessboard --variant checker --size 200x160 --frames 5 --time 1 --screenshot " + shot +
-        " > /dev/null";
-    ASSERT_EQ(std::system(command.c_str()), 0) << command;
-    Image window, error;
-    std::string why;
-    ASSERT_TRUE(ReadImage(shot, window, &why)) << why;
-    Image headless = Render("chessboard", "checker", window.width, window.height, 1);
-    ASSERT_EQ(window.width, 200);
-    ASSERT_EQ(window.height, 160);
-    ImageDiff diff = CompareImages(window, headless, 8);
-    EXPECT_LT(diff.failingFraction, 0.001)
-        << "window screenshot differs from the headless render; max " << diff.maxDifference;
+    Image shot =
+        WindowScreenshot("chessboard", "chessboard --variant checker --size 200x160 --frames 5 --time 1");
+    ASSERT_FALSE(shot.Empty());
+    ExpectSameAsHeadless(shot, "chessboard", "checker");
+}
+
+// PageUp/PageDown through a compatibility-profile demo and back (a second window is shown and
+// hidden), then Tab: the window must survive and end on chessboard's first variant.
+TEST(Window, AppKeysSwitchDemosAcrossProfiles) {
+    if (!OnPath("Xvfb"))
+        GTEST_SKIP() << "Xvfb is not installed (apt-get install xvfb), so no window can be tested";
+    Image shot = WindowScreenshot("switch",
+                                  "clear --size 200x160 --frames 12 --time 1 --events "
+                                  "'0 key PageUp; 0 key PageUp; 0 key PageDown; 0 key PageDown; "
+                                  "0 key PageDown; 0 key Tab'");
+    ASSERT_FALSE(shot.Empty());
+    ExpectSameAsHeadless(shot, "chessboard", "checker");
 }
 
 }  // namespace

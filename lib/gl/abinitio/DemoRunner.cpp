@@ -2,6 +2,8 @@
 
 #include <GLFW/glfw3.h>  // key codes
 
+#include "abinitio/Draw.h"
+
 namespace abinitio {
 
 static GLuint defaultFramebuffer = 0;
@@ -45,6 +47,7 @@ bool DemoRunner::Start(const DemoInfo &info, const std::string &variant, int wid
     current->variant = variant;
     current->width = width > 0 ? width : 1;
     current->height = height > 0 ? height : 1;
+    SetDrawViewport(current->width, current->height);  // Draw's screen maths must not query GL_VIEWPORT
     if (!current->Init()) {
         if (error)
             *error = info.id + ": " + (current->error.empty() ? "initialisation failed" : current->error);
@@ -65,6 +68,7 @@ void DemoRunner::Resize(int width, int height) {
     if (width == current->width && height == current->height) return;
     current->width = width;
     current->height = height;
+    SetDrawViewport(width, height);
     current->Resize(width, height);
 }
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "abinitio/DemoRunner.h"
+#include "abinitio/Draw.h"
 #include "abinitio/Text.h"
 
 namespace abinitio {
@@ -88,8 +89,11 @@ void ReleaseHeadlessContexts() {
     eglMakeCurrent(sharedDisplay, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     for (HeadlessContext &hc : contexts) {
         if (hc.context == EGL_NO_CONTEXT) continue;
-        // Forget this context's fonts first: a later context may get the same EGLContext handle.
-        if (eglMakeCurrent(hc.display, EGL_NO_SURFACE, EGL_NO_SURFACE, hc.context)) ReleaseTextResources();
+        // Forget this context's fonts and Draw programs first: a later context may get the same handle.
+        if (eglMakeCurrent(hc.display, EGL_NO_SURFACE, EGL_NO_SURFACE, hc.context)) {
+            ReleaseTextResources();
+            ReleaseDrawResources();
+        }
         eglMakeCurrent(hc.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         eglDestroyContext(hc.display, hc.context);
         hc = HeadlessContext();

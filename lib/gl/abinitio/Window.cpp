@@ -5,18 +5,24 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <utility>
 
 #include "abinitio/Clock.h"
 #include "abinitio/DebugText.h"
 #include "abinitio/DemoRunner.h"
+#include "abinitio/Draw.h"
 #include "abinitio/Image.h"
+#include "abinitio/Text.h"
 
 namespace abinitio {
 
 namespace {
 
+// One window per GL profile, made when first needed; switching profiles hides one and shows the
+// other (never destroys a window mid-run, so no callback or GL resource outlives its window).
 struct App {
-    GLFWwindow *window = nullptr;
+    GLFWwindow *windows[2] = {nullptr, nullptr};  // indexed by Profile
+    GLFWwindow *window = nullptr;                 // the one showing
     Profile profile = Profile::Core;
     DemoRunner runner;
     Clock clock;
@@ -24,7 +30,9 @@ struct App {
     int screenshots = 0;
     std::string lastTitle;
     bool showHelp = false;
-    std::unique_ptr<DebugText> helpWriter;  // made per context, since GL objects are not shared
+    long pending = -1;                      // demo to switch to once GLFW's callbacks have returned
+    std::unique_ptr<DebugText> helpWriter;  // core-profile window only; GL objects are per context
+    int swapInterval = 1;
 };
 
 App *app = nullptr;
@@ -32,6 +40,18 @@ void InstallCallbacks(GLFWwindow *w);
 
 void GlfwError(int code, const char *description) {
     std::fprintf(stderr, "GLFW error 0x%x: %s\n", code, description);
+}
+
+// Deletes what the library keeps per context (overlay text, Draw's and Text's programs) while that
+// window's context is current, then the window.
+void CloseWindow(GLFWwindow *w) {
+    if (!w) return;
+    glfwMakeContextCurrent(w);
+    if (w == app->windows[int(Profile::Core)]) app->helpWriter.reset();
+    ReleaseDrawResources();
+    ReleaseTextResources();
+    glfwMakeContextCurrent(nullptr);
+    glfwDestroyWindow(w);
 }
 
 // Opens a window with a context of the profile: core 4.5 forward-compatible, else 4.1, else 3.3.
@@ -110,28 +130,43 @@ void DrawOverlay(int width, int height) {
     if (!status.empty()) draw(status, 8 + DebugText::LineHeight(scale), vec3(1, .4f, .3f));
 }
 
-// Starts the demo at index, reopening the window when it needs another GL profile.
+// Shows the window for a profile, opening it at the current window's size and place if needed, and
+// makes its context current; false if no such window can be opened.
+bool ShowWindowFor(Profile profile, int width, int height) {
+    GLFWwindow *&w = app->windows[int(profile)];
+    GLFWwindow *previous = app->window;
+    if (!w) {
+        if (previous) glfwGetWindowSize(previous, &width, &height);
+        if (!(w = OpenWindow(profile, width, height))) return false;
+        glfwMakeContextCurrent(w);
+        glfwSwapInterval(app->swapInterval);
+        EnableDebugOutput();
+        InstallCallbacks(w);
+    }
+    if (previous && previous != w) {
+        int x, y, ww, wh;
+        glfwGetWindowPos(previous, &x, &y);
+        glfwGetWindowSize(previous, &ww, &wh);
+        glfwSetWindowPos(w, x, y);
+        glfwSetWindowSize(w, ww, wh);
+        glfwHideWindow(previous);
+        glfwShowWindow(w);
+    }
+    app->window = w;
+    app->profile = profile;
+    app->lastTitle.clear();
+    glfwMakeContextCurrent(w);
+    return true;
+}
+
+// Starts the demo at index in the window of the profile it needs.
 bool StartDemo(size_t index, const std::string &variant) {
     const DemoInfo &info = Demos()[index];
-    app->runner.Stop();
-    if (!app->window || info.profile != app->profile) {
-        int w = 800, h = 800;
-        if (app->window) {
-            glfwGetWindowSize(app->window, &w, &h);
-            app->helpWriter.reset();  // while its context is still current
-            glfwDestroyWindow(app->window);
-        }
-        app->window = OpenWindow(info.profile, w, h);
-        if (!app->window) {
-            std::fprintf(stderr, "abinitio: cannot open a window with an OpenGL %s context for %s\n",
-                         info.profile == Profile::Core ? "core" : "compatibility", info.id.c_str());
-            return false;
-        }
-        app->profile = info.profile;
-        glfwMakeContextCurrent(app->window);
-        glfwSwapInterval(1);
-        EnableDebugOutput();
-        InstallCallbacks(app->window);
+    app->runner.Stop();  // in the old demo's context, which is still current
+    if (!ShowWindowFor(info.profile, 800, 800)) {
+        std::fprintf(stderr, "abinitio: cannot open a window with an OpenGL %s context for %s\n",
+                     info.profile == Profile::Core ? "core" : "compatibility", info.id.c_str());
+        return false;
     }
     app->index = index;
     int fw, fh;
@@ -170,22 +205,26 @@ Event MakeEvent(EventType type) {
     return e;
 }
 
-void OnKey(GLFWwindow *w, int key, int scancode, int action, int mods) {
-    if (action == GLFW_RELEASE) return;
+// Handles a key press or repeat: the app's own keys first, the rest go to the demo.
+void HandleKey(int key, int action, int mods) {
     size_t n = Demos().size();
+    // The app's own keys act once per press (a held PageUp must not race through demos); demos get repeats.
+    for (int appKey : {GLFW_KEY_PAGE_DOWN, GLFW_KEY_RIGHT, GLFW_KEY_DOWN, GLFW_KEY_PAGE_UP, GLFW_KEY_LEFT,
+                       GLFW_KEY_UP, GLFW_KEY_F12, GLFW_KEY_H})
+        if (key == appKey && action == GLFW_REPEAT) return;
     switch (key) {
         case GLFW_KEY_ESCAPE:
-            glfwSetWindowShouldClose(w, GLFW_TRUE);
+            glfwSetWindowShouldClose(app->window, GLFW_TRUE);
             return;
         case GLFW_KEY_PAGE_DOWN:
         case GLFW_KEY_RIGHT:
         case GLFW_KEY_DOWN:
-            StartDemo((app->index + 1) % n, "");
+            app->pending = long((app->index + 1) % n);
             return;
         case GLFW_KEY_PAGE_UP:
         case GLFW_KEY_LEFT:
         case GLFW_KEY_UP:
-            StartDemo((app->index + n - 1) % n, "");
+            app->pending = long((app->index + n - 1) % n);
             return;
         case GLFW_KEY_F12:
             app->runner.Display(app->clock.Now());
@@ -203,6 +242,10 @@ void OnKey(GLFWwindow *w, int key, int scancode, int action, int mods) {
     app->runner.Dispatch(e);
 }
 
+void OnKey(GLFWwindow *w, int key, int scancode, int action, int mods) {
+    if (action != GLFW_RELEASE) HandleKey(key, action, mods);
+}
+
 void OnMouseButton(GLFWwindow *w, int button, int action, int mods) {
     Event e = MakeEvent(action == GLFW_PRESS ? EventType::Down : EventType::Up);
     e.button = button;
@@ -218,7 +261,9 @@ void OnScroll(GLFWwindow *w, double, double dy) {
     app->runner.Dispatch(e);
 }
 
-void OnFramebufferSize(GLFWwindow *w, int width, int height) { app->runner.Resize(width, height); }
+void OnFramebufferSize(GLFWwindow *w, int width, int height) {
+    if (w == app->window) app->runner.Resize(width, height);
+}
 
 void InstallCallbacks(GLFWwindow *w) {
     glfwSetKeyCallback(w, OnKey);
@@ -262,44 +307,45 @@ int RunWindow(const WindowOptions &options) {
     App state;
     app = &state;
     if (options.fixedTime >= 0) state.clock.Fix(options.fixedTime);
+    state.swapInterval = options.frames > 0 ? 0 : 1;  // scripted runs need not wait for vsync
     int code = 0;
-    {
-        // The first window gets the requested size; later ones keep the user's size.
-        state.profile = demos[start].profile;
-        state.window = OpenWindow(state.profile, options.width, options.height);
-        if (!state.window) {
-            std::fprintf(stderr, "abinitio: cannot open an OpenGL 4.1+ window\n");
-            glfwTerminate();
-            return 1;
-        }
-        glfwMakeContextCurrent(state.window);
-        glfwSwapInterval(options.frames > 0 ? 0 : 1);
-        EnableDebugOutput();
-        InstallCallbacks(state.window);
-        if (!StartDemo(start, options.variant)) code = 1;
-        for (int frame = 1; code == 0 && !glfwWindowShouldClose(state.window); frame++) {
-            int fw, fh;
-            glfwGetFramebufferSize(state.window, &fw, &fh);
-            if (fw > 0 && fh > 0) {  // minimised windows have a zero framebuffer: skip drawing
-                state.runner.Resize(fw, fh);
-                state.runner.Display(state.clock.Now());
-                if (state.profile == Profile::Core) DrawOverlay(fw, fh);
-                bool last = options.frames > 0 && frame >= options.frames;
-                if (last && !options.screenshot.empty()) Screenshot(options.screenshot);
-                glfwSwapBuffers(state.window);
-                if (last) break;
-            }
-            std::string title = "abinitio — " + state.runner.Name() + " — " +
-                                (state.runner.info() ? state.runner.info()->title : "");
-            if (state.runner.demo() && !state.runner.demo()->Status().empty())
-                title += " — " + state.runner.demo()->Status();
-            if (title != state.lastTitle) glfwSetWindowTitle(state.window, (state.lastTitle = title).c_str());
-            glfwPollEvents();
-        }
-        state.runner.Stop();
-        state.helpWriter.reset();
-        glfwDestroyWindow(state.window);
+    if (!ShowWindowFor(demos[start].profile, options.width, options.height)) {
+        std::fprintf(stderr, "abinitio: cannot open an OpenGL 4.1+ window\n");
+        code = 1;
+    } else if (!StartDemo(start, options.variant)) {
+        code = 1;
     }
+    size_t nextEvent = 0;
+    for (int frame = 1; code == 0 && !glfwWindowShouldClose(state.window); frame++) {
+        int fw, fh;
+        glfwGetFramebufferSize(state.window, &fw, &fh);
+        if (nextEvent < options.events.size() && options.events[nextEvent].time <= state.clock.Now()) {
+            const Event &e = options.events[nextEvent++];  // one a frame, so each sees the last one's effect
+            if (e.type == EventType::Key)
+                HandleKey(e.key, GLFW_PRESS, e.mods);
+            else
+                state.runner.Dispatch(e);
+        }
+        if (fw > 0 && fh > 0) {  // minimised windows have a zero framebuffer: skip drawing
+            state.runner.Resize(fw, fh);
+            state.runner.Display(state.clock.Now());
+            if (state.profile == Profile::Core) DrawOverlay(fw, fh);
+            bool last = options.frames > 0 && frame >= options.frames;
+            if (last && !options.screenshot.empty()) Screenshot(options.screenshot);
+            glfwSwapBuffers(state.window);
+            if (last) break;
+        }
+        std::string title = "abinitio — " + state.runner.Name() + " — " +
+                            (state.runner.info() ? state.runner.info()->title : "");
+        if (state.runner.demo() && !state.runner.demo()->Status().empty())
+            title += " — " + state.runner.demo()->Status();
+        if (title != state.lastTitle) glfwSetWindowTitle(state.window, (state.lastTitle = title).c_str());
+        glfwPollEvents();
+        // Switch demos here, outside GLFW's callbacks, which must not show, hide or destroy windows.
+        if (state.pending >= 0 && !StartDemo(size_t(std::exchange(state.pending, -1)), "")) code = 1;
+    }
+    state.runner.Stop();
+    for (GLFWwindow *w : state.windows) CloseWindow(w);
     glfwTerminate();
     app = nullptr;
     return code;

@@ -2,6 +2,9 @@
 // through the demos, Tab through a demo's variants, F12 saves a screenshot, H prints help, Esc quits.
 #pragma once
 #include <string>
+#include <vector>
+
+#include "abinitio/Events.h"
 
 namespace abinitio {
 
@@ -12,6 +15,7 @@ struct WindowOptions {
     int frames = 0;                 // stop after this many frames (0: run until closed)
     double fixedTime = -1;          // pin the demo clock (>= 0), e.g. to compare with a headless render
     std::string screenshot;         // with frames: write the last frame to this PNG
+    std::vector<Event> events;      // scripted input, one due event before each frame (app keys work too)
 };
 
 // True when a window can be opened (a display is reachable).
