@@ -1,0 +1,276 @@
+// ch11_lights.cpp — Exercise: Lights! Action! (book section 11.5, with the widgets of sec 11.1-11.4)
+// A smooth, Phong-shaded sphere (the Phong shading of exercise 10.2, evaluated per pixel) lit by a
+// local light at lightSource = (1.7, 1.1, 1.3), as the exercise defines it. The light is drawn as a
+// red Disk at its 3-D position (Draw.h under camera.fullview). A mouse-down on the disk (MouseOver,
+// sec 11.1) picks the light and the Mover (sec 11.2) drags it in the plane through it perpendicular
+// to the view; a mouse-down anywhere else goes to the Camera. The picked light stays selected (a
+// ring marks it) so the wheel moves it along the line of sight (toward the eye, or away with a
+// negative spin); with no light selected the wheel dollies the camera.
+// Variants (Tab): colored — the bonus "Multiple Lights": red, green and blue lights, each drawn in its
+// colour and each draggable, summed in the pixel shader; normals — sec 11.3: surface normals drawn
+// as arrows (ArrowV: 3-D, depth-tested lines with a 2-D-looking head) at the sphere's vertices;
+// magnifier — sec 11.4: the Magnifier shows a window of pixels (on the sphere's lit silhouette at
+// first) enlarged as squares in the lower left; drag its yellow source outline to move it.
+// Keys: drag the light (or the magnifier's source window), else drag rotates and shift-drag or
+// right-drag moves; wheel: moves the selected light, else dollies; M toggles the magnifier.
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <vector>
+
+#include "abinitio/Camera.h"
+#include "abinitio/Demo.h"
+#include "abinitio/Draw.h"
+#include "abinitio/GLObjects.h"
+#include "abinitio/Magnifier.h"
+#include "abinitio/Widgets.h"
+
+using namespace abinitio;
+
+namespace {
+
+// Transforms point and normal into eye space for the pixel shader (as in exercise 10.2).
+const char *vertexShader = R"(
+    #version 410 core
+    in vec3 point, normal;
+    out vec3 vPoint, vNormal;
+    uniform mat4 modelview, persp;
+    void main() {
+        vPoint = (modelview * vec4(point, 1)).xyz;
+        vNormal = (modelview * vec4(normal, 0)).xyz;
+        gl_Position = persp * vec4(vPoint, 1);
+    }
+)";
+
+// The bonus's multi-light pixel shader: diffuse summed over the lights, specular highlights
+// accumulated in each light's colour, and a light counts only when it is on the viewer's side of the
+// surface. Unlike the book's listing, the diffuse term is tinted by the light's colour too, so each
+// coloured light shows where it falls, not just in its highlight (white lights give the book's result).
+const char *pixelShader = R"(
+    #version 410 core
+    in vec3 vPoint, vNormal;
+    out vec4 pColor;
+    uniform int nLights;
+    uniform vec3 lights[8];        // eye space
+    uniform vec3 lightColors[8];
+    uniform vec3 color;            // the surface's diffuse colour
+    uniform float a = .15, ks = .7, k = 50;
+    void main() {
+        vec3 N = normalize(vNormal);
+        vec3 E = -normalize(vPoint);   // point to eye (at the origin)
+        bool sideViewer = dot(E, N) < 0;
+        vec3 diffuse = vec3(0), specular = vec3(0);
+        for (int i = 0; i < nLights; i++) {
+            vec3 L = normalize(lights[i] - vPoint);
+            bool sideLight = dot(L, N) < 0;
+            if (sideLight == sideViewer) {
+                diffuse += abs(dot(N, L)) * lightColors[i];
+                vec3 R = reflect(-L, N);    // the highlight direction
+                float h = max(0, dot(R, E));
+                specular += ks * pow(h, k) * lightColors[i];
+            }
+        }
+        pColor = vec4(clamp((a + diffuse) * color + specular, 0, 1), 1);
+    }
+)";
+
+// A light: a world-space position the Mover can drag, and its colour.
+struct Light {
+    vec3 p, color;
+};
+
+// The exercise's default light (sec 11.5), white, drawn as a red disk as in the book.
+const vec3 kLightSource(1.7f, 1.1f, 1.3f);
+const vec3 kDiskColor(1, 0, 0);
+// The bonus's coloured lights: red upper right, green upper left, blue below, all in front.
+const Light kColoredLights[] = {
+    {{1.7f, 1.1f, 1.3f}, {1, 0, 0}}, {{-1.7f, 1.1f, 1.3f}, {0, 1, 0}}, {{0, -1.8f, 1.3f}, {0, 0, 1}}};
+
+constexpr int kSlices = 48, kStacks = 24;                  // the sphere's longitudes and latitudes
+constexpr int kArrowEverySlice = 4, kArrowEveryStack = 3;  // a subset of vertices get normal arrows
+constexpr float kRadius = 1.25f;  // the sphere's: it stays clear of the lights, 2.4 from the origin
+constexpr float kDiskSize = 12;   // pixels, as in the book's Disk(lightSource, 12, ...)
+
+// A sphere of radius kRadius about the origin as a latitude/longitude grid: (kStacks+1) rows of
+// (kSlices+1) vertices (the seam duplicated), each with its unit normal; triangles wound
+// counter-clockwise seen from outside.
+void MakeSphere(std::vector<vec3> &points, std::vector<vec3> &normals, std::vector<int3> &triangles) {
+    const float pi = 3.14159265f;
+    for (int j = 0; j <= kStacks; j++) {
+        float phi = pi * j / kStacks;  // 0 at the north pole (+y)
+        for (int i = 0; i <= kSlices; i++) {
+            float theta = 2 * pi * i / kSlices;
+            vec3 n(std::sin(phi) * std::sin(theta), std::cos(phi), std::sin(phi) * std::cos(theta));
+            normals.push_back(n);
+            points.push_back(kRadius * n);
+        }
+    }
+    for (int j = 0; j < kStacks; j++)
+        for (int i = 0; i < kSlices; i++) {
+            int v00 = j * (kSlices + 1) + i, v01 = v00 + 1, v10 = v00 + kSlices + 1, v11 = v10 + 1;
+            if (j > 0) triangles.push_back(int3(v00, v10, v01));
+            if (j < kStacks - 1) triangles.push_back(int3(v01, v10, v11));
+        }
+}
+
+}  // namespace
+
+class Lights : public Demo {
+public:
+    bool Init() override {
+        program.Reset(LinkProgramViaCode(&vertexShader, &pixelShader));
+        if (!program) return Fail("cannot build the shader program");
+        std::vector<int3> triangles;
+        MakeSphere(points, normals, triangles);
+        // One buffer: the points, then the normals (sec 10.2's layout).
+        size_t sizePts = points.size() * sizeof(vec3);
+        vao.Create();
+        vertices.Create(GL_ARRAY_BUFFER, nullptr, 2 * sizePts);
+        glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(sizePts), points.data());
+        glBufferSubData(GL_ARRAY_BUFFER, GLintptr(sizePts), GLsizeiptr(sizePts), normals.data());
+        elements.Create(GL_ELEMENT_ARRAY_BUFFER, triangles.data(), triangles.size() * sizeof(int3));
+        VertexAttribPointer(program, "point", 3, 0, size_t(0));
+        VertexAttribPointer(program, "normal", 3, 0, sizePts);
+        glBindVertexArray(0);
+        nTriangles = triangles.size();
+        VariantChanged();
+        return true;
+    }
+    // Each variant starts from its own lights, an unmoved view and no selection.
+    void VariantChanged() override {
+        lights.clear();
+        if (Variant() == "colored")
+            lights.assign(std::begin(kColoredLights), std::end(kColoredLights));
+        else
+            lights.push_back({kLightSource, vec3(1, 1, 1)});
+        mover.Unset();
+        picked = nullptr;
+        showMagnifier = Variant() == "magnifier";
+    }
+    // The camera's aspect and arcball, and the magnifier sized to about a third of the window.
+    void Resize(int width, int height) override {
+        camera.Resize(width, height);
+        int block = 8, side = std::max(block, (std::min(width, height) * 3 / 8) / block * block);
+        magnifier.blockSize = block;
+        magnifier.displaySize = int2(side, side);
+        // On the sphere's lit upper-right silhouette, where the edge's stair steps show: the sphere's
+        // radius is tan(asin(1.25/9)) / tan(15 degrees) = .523 of the half height; at 45 degrees that is
+        // .185 of the height across and up from the centre.
+        magnifier.srcLoc = int2(width / 2 + int(.185f * height), height / 2 + int(.185f * height));
+    }
+    void Display(double) override {
+        glClearColor(.18f, .2f, .24f, 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        glUseProgram(program);
+        SetUniform(program, "modelview", camera.modelview);
+        SetUniform(program, "persp", camera.persp);
+        // The lights go to the pixel shader in eye space (transformed by the modelview, sec 11.5).
+        std::vector<vec3> eyeLights, colors;
+        for (const Light &l : lights) {
+            vec4 h = camera.modelview * vec4(l.p, 1);
+            eyeLights.push_back(vec3(h.x, h.y, h.z));
+            colors.push_back(l.color);
+        }
+        int n = int(lights.size());
+        SetUniform(program, "nLights", n);
+        SetUniform3v(program, "lights", n, &eyeLights[0].x);
+        SetUniform3v(program, "lightColors", n, &colors[0].x);
+        SetUniform(program, "color", n > 1 ? vec3(.9f, .9f, .9f) : vec3(.45f, .6f, .85f));
+        vao.Bind();
+        glDrawElements(GL_TRIANGLES, GLsizei(3 * nTriangles), GL_UNSIGNED_INT, nullptr);
+        glBindVertexArray(0);
+        UseDrawShader(camera.fullview, Width(), Height());
+        if (Variant() == "normals") DrawNormals();
+        // Each light as a disk at its 3-D position (depth-tested: the sphere can hide it); a ring
+        // marks the selected one, which the wheel moves.
+        for (const Light &l : lights) {
+            Disk(l.p, kDiskSize, n > 1 ? l.color : kDiskColor);
+            if (mover.IsSet(&l.p)) Disk(l.p, kDiskSize + 10, vec3(1, 1, 1), 1, true);
+        }
+        if (showMagnifier) {
+            glDisable(GL_DEPTH_TEST);
+            magnifier.Display(int2(10, 10), Width(), Height());
+        }
+    }
+    // Picks, in order: a light's disk (the Mover drags it), the magnifier's source window, the camera.
+    void MouseButton(float x, float y, int button, bool down, int mods) override {
+        if (!down) {
+            if (picked == &camera) camera.MouseUp();
+            mover.Up();
+            picked = nullptr;
+            return;
+        }
+        picked = nullptr;
+        for (Light &l : lights)
+            if (MouseOver(x, y, l.p, camera.fullview, Width(), Height())) {
+                picked = &l.p;
+                mover.Down(&l.p, x, y, camera.modelview, camera.persp, Width(), Height());
+                return;
+            }
+        mover.Unset();  // a click off the lights deselects them
+        if (showMagnifier && magnifier.Hit(x, y)) {
+            picked = &magnifier;
+            magnifier.Down(x, y);
+            return;
+        }
+        picked = &camera;
+        camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
+    }
+    // Drags whatever the mouse-down picked.
+    void MouseMove(float x, float y, int mods) override {
+        if (picked == &camera) camera.MouseDrag(x, y, mods & ModShift);
+        if (picked == &magnifier) magnifier.Drag(x, y);
+        if (picked && picked != &camera && picked != &magnifier)
+            mover.Drag(x, y, camera.modelview, camera.persp, Width(), Height());
+    }
+    // The wheel moves a selected light along the view (Mover::Wheel); otherwise it dollies the camera.
+    void MouseWheel(float spin, int mods) override {
+        if (mover.IsSet())
+            mover.Wheel(spin, camera.modelview);
+        else
+            camera.MouseWheel(spin, mods & ModShift);
+    }
+    void Key(int key, int) override {
+        if (key == 'M') showMagnifier = !showMagnifier;
+    }
+
+private:
+    Program program;
+    VertexArray vao;
+    Buffer vertices, elements;
+    std::vector<vec3> points, normals;  // the sphere's vertices and their unit normals
+    size_t nTriangles = 0;
+    std::vector<Light> lights;
+    Mover mover;             // repositions the picked light
+    void *picked = nullptr;  // &light.p, &camera, &magnifier or nullptr (as the book's `picked`)
+    bool showMagnifier = false;
+    Magnifier magnifier;
+    // Head on, 9 units away, so the book's light at (1.7, 1.1, 1.3) is in view (at 5 it would be
+    // outside a 30-degree view); the sphere spans about half the window's height.
+    Camera camera{1, 1, vec3(0, 0, 0), vec3(0, 0, -9), 30};
+
+    // Sec 11.3: a normal arrow (ArrowV) at every kArrowEverySlice-th vertex of every
+    // kArrowEveryStack-th latitude, depth-tested so the far side's arrows are hidden.
+    void DrawNormals() {
+        // heads and lines shrink in small windows (as the 128-pixel golden image) so arrows stay apart
+        float head = std::clamp(Height() / 50.f, 3.f, 8.f), lineWidth = Height() < 256 ? 1.f : 1.5f;
+        for (int j = kArrowEveryStack; j < kStacks; j += kArrowEveryStack)
+            for (int i = 0; i < kSlices; i += kArrowEverySlice) {
+                int k = j * (kSlices + 1) + i;
+                ArrowV(points[k], .4f * normals[k], camera.modelview, camera.persp, vec3(1, .85f, .1f),
+                       lineWidth, head);
+            }
+    }
+};
+
+ABINITIO_DEMO(Lights, {.id = "lights",
+                       .chapter = 11,
+                       .section = "11.5",
+                       .title = "Lights! Action!: dragging lights with the Mover",
+                       .keys = "drag a light's disk: move it in the view plane; wheel: move the selected "
+                               "light along the view (else dolly); drag elsewhere: rotate, shift-drag or "
+                               "right-drag: move; M: magnifier (drag its source window); Tab: next variant",
+                       .variants = {{"colored", "bonus: red, green and blue lights, each draggable"},
+                                    {"normals", "sec 11.3: surface normals drawn as arrows (ArrowV)"},
+                                    {"magnifier", "sec 11.4: the Magnifier shows enlarged pixels"}}});
