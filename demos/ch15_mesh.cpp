@@ -1,0 +1,108 @@
+// ch15_mesh.cpp — Mesh from File (book sections 15.1-15.5)
+// Keenan Crane's "Spot" cow (assets/meshes/spot, public domain), read from its OBJ file by the Mesh
+// class (sec 15.2: v/vt triplets become shared vertices, one VBO of points, normals and uvs, one EBO),
+// fitted into +/-1 and Phong shaded in eye space with normals through the normal matrix. The corner
+// shows the Euler characteristic V-E+F and the genus computed from the mesh (sec 15.4): 2 and 0 for
+// this closed, sphere-like surface.
+// Variants (Tab): faceted — sec 15.3: the normal comes from dFdx/dFdy of the eye-space position, so
+// the same shared vertices shade flat per triangle; textured — exercise 15.5: the cow's texture
+// through the file's uvs, modulated by the lighting; culled — sec 15.4: the near half is cut away by a
+// cleaving plane and back faces are culled, so the inside of the far half (all back faces) vanishes
+// and the background shows through the cut (C turns culling off to see the inside).
+// Keys: drag rotates, shift-drag or right-drag moves, wheel dollies; F faceted, T texture,
+// C culling, X the cleaving plane.
+#include <algorithm>
+#include <string>
+
+#include "abinitio/Camera.h"
+#include "abinitio/Demo.h"
+#include "abinitio/Mesh.h"
+#include "abinitio/Text.h"
+#include "abinitio/Texture.h"
+
+using namespace abinitio;
+
+namespace {
+
+const char *meshFile = "meshes/spot/spot_triangulated.obj";
+const char *textureFile = "meshes/spot/spot_texture.png";
+const vec3 background(.18f, .2f, .24f);
+const vec3 plainColor(.5f, .68f, .95f);  // a cool blue, far from every colour of the texture
+
+}  // namespace
+
+class MeshDemo : public Demo {
+public:
+    // Reads the mesh and its texture once; the topology is computed once, as it never changes.
+    bool Init() override {
+        std::string path = FindAsset(meshFile), error;
+        if (path.empty()) return Fail(std::string("cannot find asset ") + meshFile);
+        if (!mesh.Read(path, &error)) return Fail(error);
+        std::string texPath = FindAsset(textureFile);
+        if (texPath.empty() || !mesh.ReadTexture(texPath, &error))
+            status = texPath.empty() ? std::string("cannot find asset ") + textureFile : error;
+        euler = mesh.Euler();
+        genus = mesh.Genus();
+        mesh.style.color = plainColor;
+        ApplyVariant();
+        return true;
+    }
+    // Each variant starts from its own switches; the keys then toggle them.
+    void VariantChanged() override { ApplyVariant(); }
+    void Resize(int width, int height) override { camera.Resize(width, height); }
+    void Display(double) override {
+        glClearColor(background.x, background.y, background.z, 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        mesh.Display(camera);
+        // Text scaled down with small windows so the line still fits (18 pixels from 400 high up).
+        float size = std::clamp(float(Height()) / 22, 8.f, 18.f);
+        RenderText(size * .6f, Height() - 1.5f * size, vec3(1, 1, 1), size, "V-E+F = %d   genus %d", euler,
+                   genus);
+    }
+    void MouseButton(float x, float y, int button, bool down, int mods) override {
+        if (down)
+            camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
+        else
+            camera.MouseUp();
+    }
+    void MouseMove(float x, float y, int mods) override {
+        if (camera.down) camera.MouseDrag(x, y, mods & ModShift);
+    }
+    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void Key(int key, int) override {
+        MeshStyle &s = mesh.style;
+        if (key == 'F') s.faceted = !s.faceted;
+        if (key == 'T') s.useTexture = !s.useTexture;
+        if (key == 'C') s.cullBackFaces = !s.cullBackFaces;
+        if (key == 'X') s.useCleaver = !s.useCleaver;
+    }
+
+private:
+    Mesh mesh;
+    int euler = 0, genus = 0;
+    // Three-quarter front view of the cow, 5 units away.
+    Camera camera{1, 1, vec3(15, 145, 0), vec3(0, 0, -5), 30};
+
+    void ApplyVariant() {
+        MeshStyle &s = mesh.style;
+        const std::string &v = Variant();
+        s.faceted = v == "faceted";
+        s.useTexture = v == "textured";
+        s.cullBackFaces = s.useCleaver = v == "culled";
+        // The cut removes the half nearer the initial view (object z < 0), opening the inside to it.
+        s.cleaver = vec4(-1, 0, 0, 0);
+    }
+};
+
+ABINITIO_DEMO(MeshDemo,
+              {.id = "mesh",
+               .chapter = 15,
+               .section = "15.1",
+               .title = "Mesh from file: OBJ mesh, faceted vs smooth, texture, back-face culling",
+               .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; F: faceted; T: texture; "
+                       "C: back-face culling; X: cleaving plane; Tab: next variant",
+               .variants = {
+                   {"faceted", "sec 15.3: flat shading from dFdx/dFdy, no duplicated vertices"},
+                   {"textured", "exercise 15.5: the texture through the mesh's uvs"},
+                   {"culled", "sec 15.4: cut open, back faces culled: the background shows inside"}}});

@@ -1,0 +1,311 @@
+// Mesh.cpp: reading, buffering and drawing a Mesh (see Mesh.h).
+#include "abinitio/Mesh.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <utility>
+
+#include "abinitio/MeshBasics.h"
+#include "abinitio/MeshIO.h"
+#include "abinitio/MeshTopology.h"
+#include "abinitio/Texture.h"
+
+namespace abinitio {
+
+namespace {
+
+// Fixed attribute locations (as the book's mesh shader has them): 0 point, 1 normal, 2 uv.
+// The normal goes through the normal matrix, not the modelview (whose upper 3x3 skews normals under
+// non-uniform scale).
+const char *meshVertexShader = R"(
+    #version 410 core
+    layout(location = 0) in vec3 point;
+    layout(location = 1) in vec3 normal;
+    layout(location = 2) in vec2 uv;
+    out vec3 vPoint, vNormal, vObject;
+    out vec2 vUv;
+    uniform mat4 modelview, persp;
+    uniform mat3 normalMatrix;
+    void main() {
+        vObject = point;
+        vPoint = (modelview * vec4(point, 1)).xyz;
+        vNormal = normalMatrix * normal;
+        vUv = uv;
+        gl_Position = persp * vec4(vPoint, 1);
+    }
+)";
+
+// Phong lighting in eye space (eye at the origin). Faceted: the cross product of the screen-space
+// derivatives of the position is the plane's normal, constant over each triangle (sec 15.3); it always
+// faces the viewer (screen x cross screen y), so one-sided lighting flips it on back faces.
+const char *meshPixelShader = R"(
+    #version 410 core
+    in vec3 vPoint, vNormal, vObject;
+    in vec2 vUv;
+    out vec4 pColor;
+    uniform vec3 light, color;
+    uniform float amb, dif, spc, shininess;
+    uniform bool faceted, twoSided, useTexture, useCleaver;
+    uniform vec4 cleaver;
+    uniform sampler2D textureImage;
+    void main() {
+        if (useCleaver && dot(cleaver, vec4(vObject, 1)) > 0) discard;
+        vec3 N;
+        if (faceted) {
+            N = normalize(cross(dFdx(vPoint), dFdy(vPoint)));  // faces the viewer on every triangle
+            if (!twoSided && !gl_FrontFacing) N = -N;           // one-sided: a back face points away
+        } else {
+            N = normalize(vNormal);                    // interpolated normals are not unit length
+            if (twoSided && !gl_FrontFacing) N = -N;   // two-sided: light the back as if it faced us
+        }
+        vec3 L = normalize(light - vPoint);
+        vec3 E = normalize(-vPoint);              // point to eye
+        vec3 R = reflect(-L, N);
+        float d = max(0, dot(N, L));
+        float s = d > 0 ? pow(max(0, dot(R, E)), shininess) : 0;
+        vec3 base = useTexture ? texture(textureImage, vUv).rgb : color;
+        pColor = vec4(clamp(base * (amb + dif * d) + spc * s * vec3(1), 0, 1), 1);
+    }
+)";
+
+// Lower-case extension of a file name, with the dot ("" if none).
+std::string Extension(const std::string &name) {
+    size_t dot = name.find_last_of('.'), slash = name.find_last_of("/\\");
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+    std::string e = name.substr(dot);
+    for (char &c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return e;
+}
+
+void Report(const std::string &message, std::string *error) {
+    if (error)
+        *error = message;
+    else
+        std::fprintf(stderr, "%s\n", message.c_str());
+}
+
+}  // namespace
+
+// Deletes the GL objects (their handles do it) and leaves the hierarchy tidy.
+Mesh::~Mesh() { Unlink(); }
+
+Mesh::Mesh(Mesh &&other) noexcept { Take(other); }
+
+Mesh &Mesh::operator=(Mesh &&other) noexcept {
+    if (this != &other) {
+        Unlink();
+        Take(other);
+    }
+    return *this;
+}
+
+// Moves everything from other; children and parent then refer to this instead of other.
+void Mesh::Take(Mesh &other) noexcept {
+    points = std::move(other.points);
+    normals = std::move(other.normals);
+    uvs = std::move(other.uvs);
+    triangles = std::move(other.triangles);
+    file = std::move(other.file);
+    textureFile = std::move(other.textureFile);
+    toWorld = other.toWorld;
+    wrtParent = other.wrtParent;
+    style = other.style;
+    vao = std::move(other.vao);
+    vbo = std::move(other.vbo);
+    ebo = std::move(other.ebo);
+    texture = std::move(other.texture);
+    program = std::move(other.program);
+    parent = std::exchange(other.parent, nullptr);
+    children = std::move(other.children);
+    other.children.clear();
+    other.points.clear(), other.normals.clear(), other.uvs.clear(), other.triangles.clear();
+    for (Mesh *c : children) c->parent = this;
+    if (parent) std::replace(parent->children.begin(), parent->children.end(), &other, this);
+}
+
+// Detaches this from the hierarchy so no pointer to it survives.
+void Mesh::Unlink() noexcept {
+    if (parent) {
+        auto &siblings = parent->children;
+        siblings.erase(std::remove(siblings.begin(), siblings.end(), this), siblings.end());
+        parent = nullptr;
+    }
+    for (Mesh *c : children) c->parent = nullptr;
+    children.clear();
+}
+
+// Reads into temporaries first, so a failure leaves the mesh as it was.
+bool Mesh::Read(const std::string &filename, std::string *error, bool standardize) {
+    std::string why, ext = Extension(filename);
+    std::vector<vec3> pts, nrms;
+    std::vector<vec2> uv;
+    std::vector<int3> tris;
+    bool stl = ext == ".stl";
+    if (ext == ".obj") {
+        if (!ReadAsciiObj(filename, pts, tris, &nrms, &uv, &why)) return Report(why, error), false;
+    } else if (stl) {
+        if (!ReadSTL(filename, pts, tris, &why)) return Report(why, error), false;
+    } else {
+        return Report(filename + ": not a mesh file (expected .obj or .stl)", error), false;
+    }
+    if (tris.empty()) return Report(filename + ": no triangles", error), false;
+    if (standardize) SetUnitSize(pts);
+    if (!Set(pts, tris, &nrms, &uv)) return Report(filename + ": bad triangle index", error), false;
+    if (stl) style.faceted = true;  // an STL model's facets are its shape (sec 15.1)
+    file = filename;
+    if (error) error->clear();
+    return true;
+}
+
+bool Mesh::ReadTexture(const std::string &filename, std::string *error) {
+    Texture t;
+    std::string why;
+    if (!abinitio::ReadTexture(filename, t, 0, true, &why)) return Report(why, error), false;
+    texture = std::move(t);
+    textureFile = filename;
+    if (error) error->clear();
+    return true;
+}
+
+bool Mesh::Set(const std::vector<vec3> &pts, const std::vector<int3> &tris, const std::vector<vec3> *nrms,
+               const std::vector<vec2> *uv) {
+    int n = int(pts.size());
+    for (const int3 &t : tris)
+        if (t.i1 < 0 || t.i2 < 0 || t.i3 < 0 || t.i1 >= n || t.i2 >= n || t.i3 >= n) return Clear(), false;
+    points = pts;
+    triangles = tris;
+    if (nrms && nrms->size() == pts.size())
+        normals = *nrms;
+    else
+        SetVertexNormals(points, triangles, normals);
+    if (uv && uv->size() == pts.size())
+        uvs = *uv;
+    else
+        uvs.clear();
+    file.clear();
+    Buffer();
+    return true;
+}
+
+void Mesh::Clear() {
+    points.clear(), normals.clear(), uvs.clear(), triangles.clear();
+    file.clear();
+    vao.Reset();
+    vbo.Reset();
+    ebo.Reset();
+}
+
+// One VBO: points, then normals, then uvs (sec 15.5 "Modify the application"), and an EBO of triangles.
+void Mesh::Buffer() {
+    if (triangles.empty()) {
+        vao.Reset(), vbo.Reset(), ebo.Reset();
+        return;
+    }
+    size_t sPts = points.size() * sizeof(vec3), sNrm = normals.size() * sizeof(vec3),
+           sUvs = uvs.size() * sizeof(vec2);
+    vao.Create();  // replaces (deletes) any previous VAO, so re-buffering leaks nothing
+    vbo.Create(GL_ARRAY_BUFFER, nullptr, sPts + sNrm + sUvs);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(sPts), points.data());
+    glBufferSubData(GL_ARRAY_BUFFER, GLintptr(sPts), GLsizeiptr(sNrm), normals.data());
+    if (sUvs) glBufferSubData(GL_ARRAY_BUFFER, GLintptr(sPts + sNrm), GLsizeiptr(sUvs), uvs.data());
+    ebo.Create(GL_ELEMENT_ARRAY_BUFFER, triangles.data(), triangles.size() * sizeof(int3));
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, reinterpret_cast<const void *>(sPts));
+    if (sUvs) {
+        glEnableVertexAttribArray(2);
+        glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 0, reinterpret_cast<const void *>(sPts + sNrm));
+    } else {
+        glDisableVertexAttribArray(2);
+        glVertexAttrib2f(2, 0, 0);
+    }
+    glBindVertexArray(0);
+}
+
+void Mesh::Display(const Camera &camera) const {
+    // camera.modelview is the world-to-eye view; Display(view, persp) appends toWorld
+    Display(camera.modelview, camera.persp);
+}
+
+void Mesh::Display(const mat4 &view, const mat4 &persp) const {
+    if (triangles.empty() || !vao) return;
+    if (!program) {
+        program.Reset(LinkProgramViaCode(&meshVertexShader, &meshPixelShader));
+        if (!program) return;
+    }
+    mat4 modelview = view * toWorld;
+    bool textured = style.useTexture && texture && !uvs.empty();
+    glUseProgram(program);
+    SetUniform(program, "modelview", modelview);
+    SetUniform(program, "persp", persp);
+    SetUniform(program, "normalMatrix", NormalMatrix(modelview));
+    SetUniform(program, "light", style.light);
+    SetUniform(program, "color", style.color);
+    SetUniform(program, "amb", style.ambient);
+    SetUniform(program, "dif", style.diffuse);
+    SetUniform(program, "spc", style.specular);
+    SetUniform(program, "shininess", style.shininess);
+    SetUniform(program, "faceted", style.faceted);
+    SetUniform(program, "twoSided", style.twoSided);
+    SetUniform(program, "useTexture", textured);
+    SetUniform(program, "useCleaver", style.useCleaver);
+    SetUniform(program, "cleaver", style.cleaver);
+    SetUniform(program, "textureImage", 0);
+    if (textured) {
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, texture);
+    }
+    GLboolean wasCulling = glIsEnabled(GL_CULL_FACE);
+    if (style.cullBackFaces) {
+        glFrontFace(GL_CCW);     // front faces are counter-clockwise
+        glEnable(GL_CULL_FACE);  // do not rasterize back faces
+        glCullFace(GL_BACK);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
+    vao.Bind();
+    glDrawElements(GL_TRIANGLES, GLsizei(3 * triangles.size()), GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(0);
+    if (wasCulling)
+        glEnable(GL_CULL_FACE);
+    else
+        glDisable(GL_CULL_FACE);
+}
+
+void Mesh::AddChild(Mesh *child) {
+    if (!child || child == this) return;
+    if (child->parent) {
+        auto &siblings = child->parent->children;
+        siblings.erase(std::remove(siblings.begin(), siblings.end(), child), siblings.end());
+    }
+    child->parent = this;
+    children.push_back(child);
+}
+
+void Mesh::SetToWorld(const mat4 &m) {
+    toWorld = m;
+    UpdateToWorld();
+}
+
+void Mesh::UpdateToWorld() {
+    for (Mesh *c : children) {
+        c->toWorld = toWorld * c->wrtParent;
+        c->UpdateToWorld();
+    }
+}
+
+int Mesh::Euler() const {
+    std::vector<int> remap;
+    int n = WeldPoints(points, remap);
+    return EulerCharacteristic(n, RemapTriangles(triangles, remap));
+}
+
+int Mesh::Genus() const {
+    std::vector<int> remap;
+    int n = WeldPoints(points, remap);
+    return abinitio::Genus(n, RemapTriangles(triangles, remap));
+}
+
+}  // namespace abinitio
