@@ -1,0 +1,206 @@
+// ch17_text.cpp — Text (book sections 17.2-17.4 and the exercise, with sec 16.3's frame)
+// Default: lines of text at pixel positions in several sizes of both shipped fonts (Open Sans and the
+// monospace Hack, sec 17.2 and exercise part 1), and a rotating wire cube whose corners are labelled
+// by text anchored at their 3-D points (the second routine of sec 17.3).
+// Variants (Tab): spiral — sec 17.3's spiral: every glyph corner is warped onto a spiral, which
+// changes position, scale and orientation (figure 17-2); curve — exercise part 2 with its bonus:
+// text laid along a Bézier curve with an inflection, character by character, each under the matrix
+// fullview * frame(t) at equal arc-length steps; the frame's up-axis is kept on the viewer's side
+// of the curve's plane (UprightFrame), so no character flips at the inflection; curve-frenet — the
+// same with the book's v, n, b frame (normal toward the centre of curvature): past the inflection
+// the characters flip to the other side of the curve, which is what the bonus asks about.
+// Keys (curve variants): drag a control point to reshape the curve; R resets it.
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "abinitio/Bezier.h"
+#include "abinitio/Camera.h"
+#include "abinitio/Demo.h"
+#include "abinitio/Draw.h"
+#include "abinitio/Text.h"
+#include "abinitio/Widgets.h"
+
+using namespace abinitio;
+
+namespace {
+
+const vec3 background(.96f, .95f, .9f), ink(.1f, .1f, .3f), cubeColor(.5f, .5f, .55f),
+    labelColor(.75f, .1f, .1f), curveColor(.6f, .6f, .6f), pointColor(.85f, .1f, .1f);
+
+// The lines of the default variant: font (false: Open Sans, true: Hack), size, text; laid from the
+// top down, 12 pixels from the left, each baseline one line height below the one above.
+struct TextLine {
+    bool mono;
+    float size;
+    const char *text;
+};
+const TextLine lines[] = {{false, 14, "Open Sans 14: text at a pixel"},
+                          {false, 20, "Open Sans 20: Bézier"},
+                          {false, 28, "Open Sans 28"},
+                          {false, 40, "Sans 40"},
+                          {true, 16, "Hack 16: monospace"},
+                          {true, 24, "Hack 24 {}"}};
+
+// The S-curve of the curve variants (an inflection halfway) in the z = 0 plane, and its text.
+const Bezier sCurve(vec3(-1.4f, -.4f, 0), vec3(-.6f, 1.5f, 0), vec3(.6f, -1.5f, 0), vec3(1.4f, .4f, 0));
+const char *curveText = "Text follows a Bézier curve!";
+constexpr float curveTextSize = 22;
+
+// The book's spiral (sec 17.3), scaled to a 400-pixel window: a point alpha radians round.
+vec2 Spiral(float x, float scale) {
+    float alpha = x / 50, mag = .7f * scale * alpha * alpha;
+    return mag * vec2(std::cos(alpha), -std::sin(alpha));  // clockwise: glyph tops face outward
+}
+const char *spiralText = "Around and around the text goes, growing as it spirals";
+
+}  // namespace
+
+class TextDemo : public Demo {
+public:
+    bool Init() override {
+        std::string error;
+        for (int i = 0; i < int(std::size(lines)); i++) {
+            const TextLine &l = lines[i];
+            if (!fonts[i].Load(l.mono ? MonospaceFontFile() : DefaultFontFile(), int(l.size), &error))
+                status = error;  // the default font stands in
+        }
+        Reset();
+        return true;
+    }
+    void VariantChanged() override { Reset(); }
+    void Resize(int width, int height) override { camera.Resize(width, height); }
+    void Display(double time) override {
+        glClearColor(background.x, background.y, background.z, 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glDisable(GL_DEPTH_TEST);
+        if (Variant() == "spiral")
+            DisplaySpiral();
+        else if (Variant().rfind("curve", 0) == 0)
+            DisplayCurve();
+        else
+            DisplayLinesAndCube(time);
+    }
+    // Press on a control point grabs it (curve variants); anywhere else rotates the camera.
+    void MouseButton(float x, float y, int button, bool down, int mods) override {
+        if (!down) {
+            mover.Up();
+            camera.MouseUp();
+            return;
+        }
+        for (vec3 &p : curve.p)
+            if (Variant().rfind("curve", 0) == 0 && MouseOver(x, y, p, camera.fullview, Width(), Height())) {
+                mover.Down(&p, x, y, camera.modelview, camera.persp, Width(), Height());
+                return;
+            }
+        camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
+    }
+    void MouseMove(float x, float y, int mods) override {
+        if (mover.IsDragging())
+            mover.Drag(x, y, camera.modelview, camera.persp, Width(), Height());
+        else if (camera.down)
+            camera.MouseDrag(x, y, mods & ModShift);
+    }
+    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void Key(int key, int) override {
+        if (key == 'R') Reset();
+    }
+
+private:
+    Camera camera{1, 1, vec3(0, 0, 0), vec3(0, 0, -6), 30};
+    Mover mover;
+    Bezier curve = sCurve;
+    Font fonts[std::size(lines)];
+
+    // Text sizes are pixels in a 400-pixel window, scaled with the window (within reason) so that the
+    // layout holds in small previews and on high-density screens.
+    float TextScale() const { return std::clamp(std::min(Width(), Height()) / 400.f, .6f, 3.f); }
+    // The initial curve and view.
+    void Reset() {
+        mover.Unset();
+        curve = sCurve;
+        camera = Camera(std::max(1, Width()), std::max(1, Height()), vec3(0, 0, 0), vec3(0, 0, -6), 30);
+    }
+
+    // Pixel-positioned lines at the upper left; a turning cube with labelled corners at the lower right.
+    void DisplayLinesAndCube(double time) {
+        float y = float(Height()) - 10, scale = TextScale();
+        for (int i = 0; i < int(std::size(lines)); i++) {
+            float size = scale * lines[i].size;
+            y -= fonts[i].LineHeight(size);
+            fonts[i].Draw(lines[i].text, 12, y, Width(), Height(), ink, size);
+        }
+        // the cube: centred at (.7, -.7, 0), half-size .45, turning 40 degrees a second about y
+        mat4 model = Translate(.7f, -.7f, 0) * RotateY(40 * float(time)) * RotateX(20) * Scale(.45f);
+        mat4 fullview = camera.fullview * model;
+        UseDrawShader(fullview, Width(), Height());
+        vec3 corners[8];
+        for (int i = 0; i < 8; i++) corners[i] = vec3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1);
+        for (int i = 0; i < 8; i++)
+            for (int bit : {1, 2, 4})
+                if (!(i & bit)) Line(corners[i], corners[i | bit], 2, cubeColor);
+        for (int i = 0; i < 8; i++) {
+            Disk(corners[i], 7, labelColor);
+            RenderText(corners[i], fullview, labelColor, 16, "%c", 'A' + i);
+        }
+    }
+
+    // Sec 17.3: each glyph corner (x along the baseline, y up) goes to the spiral about the centre,
+    // the top of the text 25% of a size further out, so the glyphs grow and turn as they go.
+    void DisplaySpiral() {
+        vec2 c(Width() / 2.f, Height() / 2.f);
+        float scale = std::min(Width(), Height()) / 400.f, size = 20;
+        TextWarp warp = [=](vec2 q) {
+            vec2 p = Spiral(q.x + 250, scale) * (1 + .25f * q.y / size);
+            return vec3(c + p, 0);
+        };
+        GetFont(size).Draw(spiralText, ScreenMode(Width(), Height()), ink, size, warp);
+    }
+
+    // Exercise part 2: the curve, its control points, and its text one character at a time.
+    void DisplayCurve() {
+        UseDrawShader(camera.fullview, Width(), Height());
+        std::vector<vec3> points;
+        curve.Polyline(100, points);
+        LineStrip(points, curveColor, 1, 1.5f);
+        for (vec3 p : curve.p) Disk(p, 10, pointColor);
+        // world units per text pixel: text on the curve looks its size in pixels at the curve's depth
+        float unitsPerPixel =
+            2 * std::fabs(camera.GetTran().z) * std::tan(Radians(camera.GetFOV() / 2)) / Height();
+        // the remedy's up: the curve plane's normal, on the viewer's side
+        vec3 up = curve.PlaneNormal();
+        vec3 toEye = camera.Position() - curve.Point(.5f);
+        if (length(up) < .5f) up = toEye;
+        if (dot(up, toEye) < 0) up = -1 * up;
+        bool frenet = Variant() == "curve-frenet";
+        float size = TextScale() * curveTextSize;
+        Font &font = GetFont(size);
+        float length = curve.ArcLength(), s = .05f;
+        for (const char *c = curveText; *c; c++) {
+            int bytes = (*c & 0xE0) == 0xC0 ? 2 : 1;  // keep a UTF-8 pair (é) together
+            std::string glyph(c, size_t(bytes));
+            c += bytes - 1;
+            float w = font.TextWidth(glyph, size) * unitsPerPixel;
+            if (s + w > length) break;
+            float t = curve.ParameterAtLength(s + w / 2);  // the character's middle sits on the curve
+            mat4 frame = frenet ? curve.Frame(t) : curve.UprightFrame(t, up);
+            // centred on its point, baseline 3 pixels off the curve
+            mat4 m = camera.fullview * frame * Scale(unitsPerPixel) * Translate(-w / unitsPerPixel / 2, 3, 0);
+            font.Draw(glyph, m, ink, size);
+            s += w;
+        }
+    }
+};
+
+ABINITIO_DEMO(TextDemo,
+              {.id = "text",
+               .chapter = 17,
+               .section = "17.4",
+               .title = "Text: pixel positions, 3-D anchors, a spiral, and text along a Bézier curve",
+               .keys = "drag: rotate (curve variants: drag a control point to move it); shift-drag: move; "
+                       "wheel: dolly; R: reset; Tab: next variant",
+               .variants = {
+                   {"spiral", "sec 17.3: text warped onto a spiral (figure 17-2)"},
+                   {"curve", "exercise: text along a Bézier curve; no flip at the inflection"},
+                   {"curve-frenet", "bonus: the book's Frenet frame flips the text at the inflection"}}});
