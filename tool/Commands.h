@@ -12,6 +12,7 @@ int Run(const Args &args);
 int Render(const Args &args);
 int Gallery(const Args &args);
 int Info(const Args &args);
+int View(const Args &args);
 
 // Parses "WxH" into positive width and height; false if malformed.
 bool ParseSize(const std::string &text, int &width, int &height);

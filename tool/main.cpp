@@ -19,6 +19,7 @@ const char *usage =
     "  render ID --out FILE.png     render a demo headless (--size WxH --time T --variant V --events "
     "SCRIPT)\n"
     "  gallery [--out DIR]          render every demo and variant into DIR/index.html\n"
+    "  view FILE [--out FILE.png]   a mesh (OBJ or STL) in a window, or rendered to a PNG\n"
     "  info                         OpenGL vendor, renderer, versions, profile and limits\n"
     "\n"
     "'abinitio COMMAND --help' describes each command.\n";
@@ -38,6 +39,7 @@ int main(int argc, char **argv) {
     if (command == "render") return abinitio::tool::Render(args);
     if (command == "gallery") return abinitio::tool::Gallery(args);
     if (command == "info") return abinitio::tool::Info(args);
+    if (command == "view") return abinitio::tool::View(args);
     std::fprintf(stderr, "abinitio: unknown command '%s'\n\n%s", command.c_str(), usage);
     return 2;
 }

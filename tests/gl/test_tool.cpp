@@ -96,6 +96,32 @@ TEST(Tool, NoUsableOpenGLIsAClearError) {
     }
 }
 
+TEST(Tool, ViewRendersAMeshFile) {
+    std::string out = OutputDir() + "/tool-view.png",
+                mesh = std::string(ABINITIO_SOURCE_DIR) + "/assets/meshes/spot/spot_triangulated.obj";
+    std::remove(out.c_str());
+    Result r = Tool("view " + mesh + " --size 96x96 --out " + out);
+    ASSERT_EQ(r.code, 0) << r.output;
+    Image image;
+    std::string error;
+    ASSERT_TRUE(ReadImage(out, image, &error)) << error;
+    // The grey mesh covers the middle; the corner is the background.
+    Rgb centre = Pixel(image, 48, 40), corner = Pixel(image, 1, 1);
+    EXPECT_GT(Distance(centre, corner), 60) << "no mesh in the middle of the picture";
+}
+
+TEST(Tool, ViewNamesABadOrMissingMeshFile) {
+    std::string garbage = OutputDir() + "/garbage.obj";
+    { std::ofstream(garbage) << "this is not an obj file\n"; }
+    for (const std::string &file : {std::string("/nonexistent/mesh.obj"), garbage}) {
+        Result r = Tool("view " + file + " --out " + OutputDir() + "/never.png");
+        EXPECT_EQ(r.code, 1) << r.output;
+        EXPECT_NE(r.output.find(file), std::string::npos) << r.output;
+    }
+    EXPECT_EQ(Tool("view").code, 2);
+    EXPECT_EQ(Tool("view --help").code, 0);
+}
+
 TEST(Tool, InfoNamesTheRenderer) {
     Result r = Tool("info");
     EXPECT_EQ(r.code, 0);

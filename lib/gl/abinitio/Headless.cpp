@@ -171,7 +171,7 @@ Image OffscreenTarget::Read() const {
 }
 
 bool RenderDemo(const RenderRequest &request, RenderResult &result, std::string *error) {
-    const DemoInfo *info = FindDemo(request.id);
+    const DemoInfo *info = request.info ? request.info : FindDemo(request.id);
     if (!info) {
         if (error) *error = "unknown demo '" + request.id + "' (abinitio list shows the ids)";
         return false;

@@ -44,6 +44,7 @@ struct RenderRequest {
     double time = 0;
     std::vector<Event> events;
     int samples = 4;
+    const DemoInfo *info = nullptr;  // a demo outside the registry (e.g. the mesh viewer); id is then ignored
 };
 
 // The rendered picture and the number of GL errors raised while making it.

@@ -33,6 +33,7 @@ struct App {
     long pending = -1;                      // demo to switch to once GLFW's callbacks have returned
     std::unique_ptr<DebugText> helpWriter;  // core-profile window only; GL objects are per context
     int swapInterval = 1;
+    std::vector<DemoInfo> demos;  // what PageUp/PageDown step through: the registry, or one custom demo
 };
 
 App *app = nullptr;
@@ -161,7 +162,7 @@ bool ShowWindowFor(Profile profile, int width, int height) {
 
 // Starts the demo at index in the window of the profile it needs.
 bool StartDemo(size_t index, const std::string &variant) {
-    const DemoInfo &info = Demos()[index];
+    const DemoInfo &info = app->demos[index];
     app->runner.Stop();  // in the old demo's context, which is still current
     if (!ShowWindowFor(info.profile, 800, 800)) {
         std::fprintf(stderr, "abinitio: cannot open a window with an OpenGL %s context for %s\n",
@@ -207,7 +208,7 @@ Event MakeEvent(EventType type) {
 
 // Handles a key press or repeat: the app's own keys first, the rest go to the demo.
 void HandleKey(int key, int action, int mods) {
-    size_t n = Demos().size();
+    size_t n = app->demos.size();
     // The app's own keys act once per press (a held PageUp must not race through demos); demos get repeats.
     for (int appKey : {GLFW_KEY_PAGE_DOWN, GLFW_KEY_RIGHT, GLFW_KEY_DOWN, GLFW_KEY_PAGE_UP, GLFW_KEY_LEFT,
                        GLFW_KEY_UP, GLFW_KEY_F12, GLFW_KEY_H})
@@ -283,7 +284,7 @@ bool DisplayAvailable() {
 int RunWindow(const WindowOptions &options) {
     const auto &demos = Demos();
     size_t start = 0;
-    if (!options.id.empty()) {
+    if (!options.id.empty() && !options.info) {
         const DemoInfo *info = FindDemo(options.id);
         if (!info) {
             std::fprintf(stderr, "abinitio: unknown demo '%s' (abinitio list shows the ids)\n",
@@ -306,10 +307,12 @@ int RunWindow(const WindowOptions &options) {
     }
     App state;
     app = &state;
+    state.demos = options.info ? std::vector<DemoInfo>{*options.info} : Demos();
+    if (options.info) start = 0;
     if (options.fixedTime >= 0) state.clock.Fix(options.fixedTime);
     state.swapInterval = options.frames > 0 ? 0 : 1;  // scripted runs need not wait for vsync
     int code = 0;
-    if (!ShowWindowFor(demos[start].profile, options.width, options.height)) {
+    if (!ShowWindowFor(state.demos[start].profile, options.width, options.height)) {
         std::fprintf(stderr, "abinitio: cannot open an OpenGL 4.1+ window\n");
         code = 1;
     } else if (!StartDemo(start, options.variant)) {

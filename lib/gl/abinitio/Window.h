@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "abinitio/Demo.h"
 #include "abinitio/Events.h"
 
 namespace abinitio {
@@ -15,7 +16,9 @@ struct WindowOptions {
     int frames = 0;                 // stop after this many frames (0: run until closed)
     double fixedTime = -1;          // pin the demo clock (>= 0), e.g. to compare with a headless render
     std::string screenshot;         // with frames: write the last frame to this PNG
-    std::vector<Event> events;      // scripted input, one due event before each frame (app keys work too)
+    std::vector<Event> events;
+    const DemoInfo *info = nullptr;  // run this one demo (outside the registry) instead of the registry's
+                                     // scripted input, one due event before each frame (app keys work too)
 };
 
 // True when a window can be opened (a display is reachable).
