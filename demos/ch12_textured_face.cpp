@@ -1,0 +1,191 @@
+// ch12_textured_face.cpp — Exercise: Texture-Mapped Face (book section 12.5, figure 12-10; one-sided
+// texture from sec. 12.4)
+// The smooth-shaded face of exercise 10.2 (demos/data/face.txt reflected about x = 0, unit size) with
+// texture coordinates made from the points' x, y: uv = .5 (1 + x, 1 + y), so the +/-1 square of the
+// face covers the 0-1 square of the image. The vertex shader transforms uv by the uniform
+// textureTransform = Translate(dx, dy, 0) * Scale(s) (identity by default: dx = dy = 0, s = 1), which
+// aligns the image with the mesh; the pixel shader lights the texel with Phong shading (sec. 10.1).
+// The image is a photo (assets/textures/chelsea.png, a cat: the book uses a person's face); T switches
+// to the numbered UV test image, and U turns lighting off so only the texel shows (for checking the
+// alignment).
+// Variant (Tab): one-sided — texture only on the side whose normal faces the eye; the back is plain
+// skin colour (sec. 12.4 "One-Sided Texture"). B turns the face around to show its back.
+// Keys: X / shift-X move the texture +/-.05 in u, Y / shift-Y in v; S / shift-S scale it by 1.1 / 1/1.1
+// (about uv = 0); R resets; drag rotates, shift-drag moves, wheel dollies.
+#include <string>
+#include <vector>
+
+#include "abinitio/Camera.h"
+#include "abinitio/Demo.h"
+#include "abinitio/Embedded.h"
+#include "abinitio/GLObjects.h"
+#include "abinitio/MeshBasics.h"
+#include "abinitio/Texture.h"
+
+using namespace abinitio;
+
+namespace {
+
+// Sec. 12.5 STEP 3: points and normals to eye space, and uv through textureTransform.
+const char *vertexShader = R"(
+    #version 410 core
+    in vec3 point, normal;
+    in vec2 uv;
+    out vec3 vPoint, vNormal;
+    out vec2 vuv;
+    uniform mat4 modelview, persp;
+    uniform mat4 textureTransform = mat4(1);
+    void main() {
+        vPoint = (modelview * vec4(point, 1)).xyz;
+        vNormal = (modelview * vec4(normal, 0)).xyz;
+        vuv = (textureTransform * vec4(uv, 0, 1)).xy;
+        gl_Position = persp * vec4(vPoint, 1);
+    }
+)";
+
+// Phong lighting (sec. 10.1) of the texel, or of the plain colour on the back when oneSided.
+const char *pixelShader = R"(
+    #version 410 core
+    in vec3 vPoint, vNormal;
+    in vec2 vuv;
+    out vec4 pColor;
+    uniform sampler2D textureImage;
+    uniform vec3 lightPos = vec3(-2, 2, -1);       // local light, eye space, upper left in front
+    uniform vec3 defaultColor = vec3(.92, .68, .55);
+    uniform bool oneSided = false, lit = true;
+    uniform float a = .25, kd = .8, ks = .3, k = 60;
+    void main() {
+        vec3 N = normalize(vNormal);
+        vec3 E = normalize(vPoint);                // eye (at the origin) to the point
+        bool front = dot(N, E) < 0;                // the normal faces the eye
+        if (!front) N = -N;                        // light the side that is seen
+        vec3 texColor = texture(textureImage, vuv).rgb;
+        vec3 color = oneSided && !front ? defaultColor : texColor;
+        if (!lit) { pColor = vec4(color, 1); return; }
+        vec3 L = normalize(lightPos - vPoint);
+        vec3 R = reflect(L, N);
+        float d = kd * max(0, dot(N, L));
+        float s = ks * pow(max(0, dot(R, E)), k);
+        pColor = vec4(clamp((a + d) * color + s * vec3(1), 0, 1), 1);
+    }
+)";
+
+}  // namespace
+
+class TexturedFace : public Demo {
+public:
+    // Builds the program, the face mesh with its uvs, and both textures (unit 0).
+    bool Init() override {
+        program.Reset(LinkProgramViaCode(&vertexShader, &pixelShader));
+        if (!program) return Fail("cannot build the shader program");
+        std::string why;
+        if (!BuildMesh(why)) return Fail(why);
+        photo = LoadTexture(FindAsset("textures/chelsea.png"), 0, true, &why);
+        if (!why.empty()) status = why;  // the default checkerboard is shown instead
+        uvTest = LoadTexture(FindAsset("textures/uvtest.png"), 0, true, &why);
+        if (!why.empty()) status = why;
+        return true;
+    }
+    void Resize(int width, int height) override { camera.Resize(width, height); }
+    // Sends the texture transform (sec. 12.5 STEP 3) and draws the face.
+    void Display(double) override {
+        glClearColor(.18f, .2f, .24f, 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        glUseProgram(program);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, showUvTest ? uvTest : photo);
+        SetUniform(program, "textureImage", 0);
+        mat4 t = Translate(dx, dy, 0) * Scale(s);
+        SetUniform(program, "textureTransform", t);
+        SetUniform(program, "modelview", back ? camera.modelview * RotateY(180) : camera.modelview);
+        SetUniform(program, "persp", camera.persp);
+        SetUniform(program, "oneSided", Variant() == "one-sided");
+        SetUniform(program, "lit", lit);
+        vao.Bind();
+        glDrawElements(GL_TRIANGLES, GLsizei(3 * nTriangles), GL_UNSIGNED_INT, nullptr);
+        glBindVertexArray(0);
+    }
+    void MouseButton(float x, float y, int button, bool down, int mods) override {
+        if (down)
+            camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
+        else
+            camera.MouseUp();
+    }
+    void MouseMove(float x, float y, int mods) override {
+        if (camera.down) camera.MouseDrag(x, y, mods & ModShift);
+    }
+    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    // Texture alignment (X, Y, S; shift the other way), R reset, T image, U lighting, B back.
+    void Key(int key, int mods) override {
+        float sign = mods & ModShift ? -1.f : 1.f;
+        if (key == 'X') dx += sign * .05f;
+        if (key == 'Y') dy += sign * .05f;
+        if (key == 'S') s = mods & ModShift ? s / 1.1f : s * 1.1f;
+        if (key == 'R') dx = dy = 0, s = 1;
+        if (key == 'T') showUvTest = !showUvTest;
+        if (key == 'U') lit = !lit;
+        if (key == 'B') back = !back;
+    }
+
+private:
+    Program program;
+    VertexArray vao;
+    Buffer vertices, elements;
+    size_t nTriangles = 0;
+    Texture photo, uvTest;
+    float dx = 0, dy = 0, s = 1;  // the texture transform (sec. 12.5)
+    bool showUvTest = false, lit = true, back = false;
+    // As smooth-face: 5 units away, turned 20 degrees about y.
+    Camera camera{1, 1, vec3(0, 20, 0), vec3(0, 0, -5), 30};
+
+    // Reads and reflects the half face, sizes it to +/-1, and uploads points, normals and
+    // uvs = .5 (1 + x, 1 + y) (sec. 12.5 STEP 2). On failure, why says what is wrong.
+    bool BuildMesh(std::string &why) {
+        const char *text = EmbeddedText("face.txt");
+        if (!text) {
+            why = "face.txt is not embedded in this build";
+            return false;
+        }
+        std::vector<vec3> points, normals;
+        std::vector<int3> triangles;
+        std::vector<int2> creases;
+        if (!ReadFaceData(text, points, triangles, creases, &why)) {
+            why = "face.txt " + why;
+            return false;
+        }
+        ReflectHalf(points, triangles, 0, 1e-3f);
+        SetUnitSize(points);
+        SetVertexNormals(points, triangles, normals);
+        // The front is the side facing +z (toward the viewer at the start), whatever the winding.
+        vec3 sum(0, 0, 0);
+        for (vec3 n : normals) sum = sum + n;
+        if (sum.z < 0)
+            for (vec3 &n : normals) n = -n;
+        std::vector<vec2> uvs;
+        for (vec3 p : points) uvs.push_back(vec2(1 + p.x, 1 + p.y) * .5f);
+        size_t sizePts = points.size() * sizeof(vec3), sizeUvs = uvs.size() * sizeof(vec2);
+        vao.Create();
+        vertices.Create(GL_ARRAY_BUFFER, nullptr, 2 * sizePts + sizeUvs);
+        glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(sizePts), points.data());
+        glBufferSubData(GL_ARRAY_BUFFER, GLintptr(sizePts), GLsizeiptr(sizePts), normals.data());
+        glBufferSubData(GL_ARRAY_BUFFER, GLintptr(2 * sizePts), GLsizeiptr(sizeUvs), uvs.data());
+        elements.Create(GL_ELEMENT_ARRAY_BUFFER, triangles.data(), triangles.size() * sizeof(int3));
+        VertexAttribPointer(program, "point", 3, 0, size_t(0));
+        VertexAttribPointer(program, "normal", 3, 0, sizePts);
+        VertexAttribPointer(program, "uv", 2, 0, 2 * sizePts);
+        glBindVertexArray(0);
+        nTriangles = triangles.size();
+        return true;
+    }
+};
+
+ABINITIO_DEMO(TexturedFace,
+              {.id = "textured-face",
+               .chapter = 12,
+               .section = "12.5",
+               .title = "A texture-mapped face: uvs from x, y and a textureTransform",
+               .keys = "X/shift-X, Y/shift-Y: move the texture; S/shift-S: scale it; R: reset; T: photo / "
+                       "UV test image; U: lighting on/off; B: turn the face around; drag: rotate; "
+                       "shift-drag: move; wheel: dolly; Tab: next variant",
+               .variants = {{"one-sided", "texture on the front only; the back is plain (sec. 12.4)"}}});

@@ -1,0 +1,141 @@
+// ch12_textured_triangle.cpp — Exercise: Textured Triangle (book sections 12.2 and 12.4, figures 12-2,
+// 12-3 and 12-7)
+// One triangle of three points and three uv texture coordinates, {0,0}, {0,1}, {1,1}: the upper-left
+// triangular half of the image covers it. The vertex shader passes uv through, the rasterizer
+// interpolates it, and the pixel shader looks the texel up (sampler2D textureImage on texture unit 0)
+// and multiplies it by the shading intensity of sec. 9.2 (a light near the eye, so head on the
+// texture shows at full strength). The image is a photo (assets/textures/chelsea.png; the book uses
+// parrots); T switches to a numbered UV test image (assets/textures/uvtest.png) that shows which
+// corner of the texture lands where.
+// Variants (Tab): changed-uvs — figure 12-2: the same triangle with uvs {0,1}, {1,1}, {1,0}, so the
+// lower-right half of the image covers it, turned a quarter; changed-shape — figure 12-3: the top
+// corner moved right with the same uvs, so the texture stretches and shears with the triangle.
+// Keys: T photo / UV test image; drag rotates, shift-drag moves, wheel dollies.
+#include <string>
+
+#include "abinitio/Camera.h"
+#include "abinitio/Demo.h"
+#include "abinitio/GLObjects.h"
+#include "abinitio/Texture.h"
+
+using namespace abinitio;
+
+namespace {
+
+// Sec. 12.4's vertex shader: transforms the point, passes uv through to be interpolated.
+const char *vertexShader = R"(
+    #version 410 core
+    in vec3 point;
+    in vec2 uv;
+    out vec2 vuv;
+    uniform mat4 modelview, persp;
+    void main() {
+        vuv = uv;
+        gl_Position = persp * modelview * vec4(point, 1);
+    }
+)";
+
+// The texel at the interpolated uv, times sec. 9.2's intensity (ambient + two-sided diffuse) for the
+// triangle's one normal; the light lies near the eye, so head on the intensity is 1.
+const char *pixelShader = R"(
+    #version 410 core
+    in vec2 vuv;
+    out vec4 pColor;
+    uniform sampler2D textureImage;
+    uniform mat4 modelview;
+    uniform vec3 lightVec = vec3(.3, .3, 1);   // direction to the light, eye space
+    void main() {
+        vec3 N = normalize(mat3(modelview) * vec3(0, 0, 1));
+        float intensity = clamp(.15 + abs(dot(N, normalize(lightVec))), 0, 1);
+        vec3 texColor = texture(textureImage, vuv).rgb;  // ignore alpha
+        pColor = vec4(intensity * texColor, 1);          // make opaque
+    }
+)";
+
+// The book's triangle and its uvs, and the variants' changes (figures 12-2 and 12-3).
+const vec3 bookPoints[] = {{-.4f, -.5f, 0}, {-.1f, .8f, 0}, {.6f, -.5f, 0}};
+const vec3 movedPoints[] = {{-.4f, -.5f, 0}, {.5f, .8f, 0}, {.6f, -.5f, 0}};
+const vec2 bookUvs[] = {{0, 0}, {0, 1}, {1, 1}};
+const vec2 changedUvs[] = {{0, 1}, {1, 1}, {1, 0}};
+
+}  // namespace
+
+class TexturedTriangle : public Demo {
+public:
+    // Builds the program, reads both images onto texture unit 0 and fills the vertex buffer.
+    bool Init() override {
+        program.Reset(LinkProgramViaCode(&vertexShader, &pixelShader));
+        if (!program) return Fail("cannot build the shader program");
+        std::string why;
+        // LoadTexture falls back to the default checkerboard if a file is missing; say so in the title.
+        photo = LoadTexture(FindAsset("textures/chelsea.png"), textureUnit, true, &why);
+        if (!why.empty()) status = why;
+        uvTest = LoadTexture(FindAsset("textures/uvtest.png"), textureUnit, true, &why);
+        if (!why.empty()) status = why;
+        VariantChanged();
+        return true;
+    }
+    // Each variant has its own points or uvs: one buffer, points then uvs (sec. 12.4 InitVertexBuffer).
+    void VariantChanged() override {
+        const vec3 *points = Variant() == "changed-shape" ? movedPoints : bookPoints;
+        const vec2 *uvs = Variant() == "changed-uvs" ? changedUvs : bookUvs;
+        size_t sizePts = sizeof(bookPoints), sizeUvs = sizeof(bookUvs);
+        vao.Create();
+        vertices.Create(GL_ARRAY_BUFFER, nullptr, sizePts + sizeUvs);
+        glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(sizePts), points);
+        glBufferSubData(GL_ARRAY_BUFFER, GLintptr(sizePts), GLsizeiptr(sizeUvs), uvs);
+        VertexAttribPointer(program, "point", 3, 0, size_t(0));
+        VertexAttribPointer(program, "uv", 2, 0, sizePts);
+        glBindVertexArray(0);
+    }
+    void Resize(int width, int height) override { camera.Resize(width, height); }
+    // Binds the chosen texture to its unit, tells the shader the unit, and draws the triangle.
+    void Display(double) override {
+        glClearColor(.18f, .2f, .24f, 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        glUseProgram(program);
+        glActiveTexture(GL_TEXTURE0 + textureUnit);
+        glBindTexture(GL_TEXTURE_2D, showUvTest ? uvTest : photo);
+        SetUniform(program, "textureImage", textureUnit);
+        SetUniform(program, "modelview", camera.modelview);
+        SetUniform(program, "persp", camera.persp);
+        vao.Bind();
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glBindVertexArray(0);
+    }
+    void MouseButton(float x, float y, int button, bool down, int mods) override {
+        if (down)
+            camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
+        else
+            camera.MouseUp();
+    }
+    void MouseMove(float x, float y, int mods) override {
+        if (camera.down) camera.MouseDrag(x, y, mods & ModShift);
+    }
+    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void Key(int key, int) override {
+        if (key == 'T') showUvTest = !showUvTest;
+    }
+
+private:
+    Program program;
+    VertexArray vao;
+    Buffer vertices;
+    int textureUnit = 0;  // the GPU texture unit, chosen by the application
+    Texture photo, uvTest;
+    bool showUvTest = false;
+    // Head on, the triangle (x -.4..6, y -.5..8) centred in the view.
+    Camera camera{1, 1, vec3(0, 0, 0), vec3(-.1f, -.15f, -3), 30};
+};
+
+ABINITIO_DEMO(TexturedTriangle,
+              {.id = "textured-triangle",
+               .chapter = 12,
+               .section = "12.4",
+               .title = "A textured triangle: uv coordinates select the part of the image",
+               .keys = "T: photo / numbered UV test image; drag: rotate; shift-drag or right-drag: move; "
+                       "wheel: dolly; Tab: next variant",
+               .variants = {
+                   {"changed-uvs", "figure 12-2: uvs {0,1}, {1,1}, {1,0} show the other half, turned"},
+                   {"changed-shape", "figure 12-3: the top corner moved; the texture stretches with it"}}});
