@@ -1,0 +1,203 @@
+// ch18_bezier_patch.cpp — Exercise: the Bézier patch (book section 18.7, with secs 18.2-18.6)
+// A bicubic Bézier patch from 16 control points (red disks, the book's default grid with the boundary
+// raised) that the mouse drags with the Mover, its control mesh in grey, the surface shaded as
+// res x res quadrilaterals (each split into two triangles; core profile has no GL_QUADS). The vertex
+// buffer is written through glMapBuffer, as the exercise asks, whenever a point moves (never from
+// Display). Points come from the control points by de Casteljau (sec. 18.2); the title bar shows the
+// largest difference from the coefficient-matrix evaluation C = M B M (sec. 18.6), which should be ~1e-7.
+// Variants (Tab): lines — the same quads as line loops (the book's GL_LINE_LOOP drawing);
+// subdivide — the patch split into 4 sub-patches from 49 points (sec. 18.5), each in its own colour,
+// with the 7 x 7 control mesh; teapot — Newell's 32 teapot patches (sec. 18.3) read from
+// assets/patches/teapot.bpt and tessellated the same way.
+// Keys: drag a control point to move it; drag elsewhere rotates, shift-drag moves, wheel dollies;
+// + / - : finer / coarser tessellation; R restores the initial control points and view.
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "abinitio/BezierPatch.h"
+#include "abinitio/Camera.h"
+#include "abinitio/Demo.h"
+#include "abinitio/Draw.h"
+#include "abinitio/Texture.h"  // FindAsset
+#include "abinitio/Widgets.h"
+#include "common/PatchRenderer.h"
+
+using namespace abinitio;
+
+namespace {
+
+const vec3 background(.95f, .95f, .93f), meshColor(.45f, .45f, .45f), pointColor(.85f, .1f, .1f),
+    surfaceColor(.25f, .45f, .95f), lineColor(.1f, .2f, .7f), teapotColor(.85f, .6f, .25f);
+// The sub-patches' colours, by sub-patch index a + 2b (BezierPatch::Subdivide).
+const vec3 subColors[4] = {vec3(1, .55f, .1f), vec3(.2f, .75f, .25f), vec3(.25f, .45f, .95f),
+                           vec3(.65f, .3f, .85f)};
+
+// The book's default control points (sec. 18.7): a grid in x, y with the boundary raised to z = .5.
+BezierPatch DefaultPatch() {
+    const float vals[] = {-.75f, -.25f, .25f, .75f};
+    BezierPatch b;
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) b.p[i][j] = vec3(vals[i], vals[j], i % 3 == 0 || j % 3 == 0 ? .5f : 0);
+    return b;
+}
+
+// Newell's teapot is z-up and about 6.4 wide: turned y-up, centred and scaled to about 2.6 across.
+vec3 TeapotToWorld(vec3 p) { return .4f * vec3(p.x - .2f, p.z - 1.575f, -p.y); }
+
+}  // namespace
+
+class BezierPatchDemo : public Demo {
+public:
+    bool Init() override {
+        if (!renderer.Init()) return Fail("cannot build the patch shader");
+        std::string file = FindAsset("patches/teapot.bpt"), error;
+        if (!file.empty() && !ReadBezierPatches(file, teapot, &error)) status = error;
+        for (BezierPatch &b : teapot)
+            for (auto &row : b.p)
+                for (vec3 &q : row) q = TeapotToWorld(q);
+        Reset();
+        return true;
+    }
+    void VariantChanged() override { Reset(); }
+    void Resize(int width, int height) override { camera.Resize(width, height); }
+    // Surface (depth-tested), then the control mesh and points on top.
+    void Display(double) override {
+        glClearColor(background.x, background.y, background.z, 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        renderer.Use(camera.modelview, camera.persp);
+        const std::string &v = Variant();
+        if (v == "subdivide")
+            for (int k = 0; k < 4; k++) renderer.Draw(k, subColors[k], false);
+        else
+            renderer.Draw(-1,
+                          v == "teapot"  ? teapotColor
+                          : v == "lines" ? lineColor
+                                         : surfaceColor,
+                          v == "lines");
+        if (v == "teapot") return;
+        glDisable(GL_DEPTH_TEST);
+        UseDrawShader(camera.fullview, Width(), Height());
+        if (v == "subdivide") {
+            vec3 q[7][7];
+            patch.Subdivide49(q);
+            for (int i = 0; i < 7; i++)
+                for (int j = 0; j < 7; j++) {
+                    if (i < 6) Line(q[i][j], q[i + 1][j], 1, vec3(.15f, .15f, .15f), .7f);
+                    if (j < 6) Line(q[i][j], q[i][j + 1], 1, vec3(.15f, .15f, .15f), .7f);
+                    Disk(q[i][j], 5, vec3(.15f, .15f, .15f));
+                }
+        }
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 4; j++) {
+                if (i < 3) Line(patch.p[i][j], patch.p[i + 1][j], 1.5f, meshColor);
+                if (j < 3) Line(patch.p[i][j], patch.p[i][j + 1], 1.5f, meshColor);
+            }
+        for (auto &row : patch.p)
+            for (vec3 &q : row) {
+                Disk(q, 12, pointColor);
+                if (mover.IsSet(&q)) Disk(q, 20, pointColor, 1, true);
+            }
+    }
+    // Press on a control point grabs it; anywhere else starts a camera drag.
+    void MouseButton(float x, float y, int button, bool down, int mods) override {
+        if (!down) {
+            mover.Up();
+            camera.MouseUp();
+            return;
+        }
+        vec3 *picked = Variant() == "teapot" ? nullptr : Pick(x, y);
+        if (picked && button == MouseLeft) {
+            mover.Down(picked, x, y, camera.modelview, camera.persp, Width(), Height());
+        } else {
+            mover.Unset();
+            camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
+        }
+    }
+    // Drags the grabbed point (and re-fills the vertex buffer) or the camera.
+    void MouseMove(float x, float y, int mods) override {
+        if (mover.IsDragging()) {
+            mover.Drag(x, y, camera.modelview, camera.persp, Width(), Height());
+            SetVertices();
+        } else if (camera.down)
+            camera.MouseDrag(x, y, mods & ModShift);
+    }
+    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void Key(int key, int) override {
+        if (key == 'R') Reset();
+        if (key == '=' || key == 334 /* GLFW_KEY_KP_ADD */) res = std::min(64, res * 2), SetVertices();
+        if (key == '-' || key == 333 /* GLFW_KEY_KP_SUBTRACT */) res = std::max(1, res / 2), SetVertices();
+    }
+
+private:
+    Camera camera{1, 1, vec3(-55, 0, 0), vec3(0, 0, -4), 30};
+    Mover mover;
+    BezierPatch patch;
+    std::vector<BezierPatch> teapot;
+    PatchRenderer renderer;
+    int res = 16;
+
+    // The control point under the mouse (the nearest if several), or nullptr.
+    vec3 *Pick(float x, float y) {
+        vec3 *best = nullptr;
+        float bestD = 1e30f;
+        for (auto &row : patch.p)
+            for (vec3 &q : row) {
+                float d = ScreenDSq(x, y, q, camera.fullview, Width(), Height());
+                if (MouseOver(x, y, q, camera.fullview, Width(), Height()) && d < bestD) best = &q, bestD = d;
+            }
+        return best;
+    }
+    // The initial points and view of this variant.
+    void Reset() {
+        mover.Unset();
+        patch = DefaultPatch();
+        bool pot = Variant() == "teapot";
+        res = pot ? 8 : 16;
+        camera = Camera(std::max(1, Width()), std::max(1, Height()), pot ? vec3(20, -30, 0) : vec3(-55, 0, 0),
+                        pot ? vec3(0, 0, -6) : vec3(0, -.3f, -4.5f), 30);
+        SetVertices();
+    }
+    // Refills the GPU buffer from the patch (or its sub-patches, or the teapot); reports how far the
+    // coefficient evaluation is from de Casteljau's.
+    void SetVertices() {
+        std::vector<PatchRenderer::Evaluator> evaluators;
+        auto add = [&evaluators](const BezierPatch &b) {
+            evaluators.push_back([b](float s, float t, vec3 &p, vec3 &n) { b.Vertex(s, t, p, n); });
+        };
+        if (Variant() == "teapot") {
+            for (const BezierPatch &b : teapot) add(b);
+            if (teapot.empty() && status.empty()) status = "assets/patches/teapot.bpt not found";
+        } else if (Variant() == "subdivide") {
+            BezierPatch sub[4];
+            patch.Subdivide(sub);
+            for (const BezierPatch &b : sub) add(b);
+        } else {
+            add(patch);
+            float worst = 0;
+            for (int i = 0; i <= 8; i++)
+                for (int j = 0; j <= 8; j++)
+                    worst = std::max(worst, length(patch.Point(i / 8.f, j / 8.f) -
+                                                   patch.PointFromCoefficients(i / 8.f, j / 8.f)));
+            char text[100];
+            std::snprintf(text, sizeof(text), "%dx%d quads; |control points - coefficients| <= %.1e", res,
+                          res, double(worst));
+            status = text;
+        }
+        renderer.SetVertices(evaluators, res);
+    }
+};
+
+ABINITIO_DEMO(
+    BezierPatchDemo,
+    {.id = "bezier-patch",
+     .chapter = 18,
+     .section = "18.7",
+     .title = "Bezier patch: 16 draggable control points, shaded quads, control mesh",
+     .keys = "drag a control point: move it (in the plane facing you); drag elsewhere: rotate; "
+             "shift-drag: move; wheel: dolly; + / -: finer / coarser quads; R: reset; Tab: next variant",
+     .variants = {{"lines", "the quads drawn as line loops instead of shaded"},
+                  {"subdivide", "subdivision into 4 sub-patches (49 control points), one colour each"},
+                  {"teapot", "the Utah teapot: Newell's 32 patches from assets/patches/teapot.bpt"}}});

@@ -1,0 +1,129 @@
+// ch18_coons_patch.cpp — The Coons patch (book section 18.1)
+// A Coons patch from four connected cubic Bézier boundary curves (blue), 12 control points in all
+// (red disks; the 4 corners shared by two curves), which the mouse drags with the Mover. The surface,
+// shaded, is the sum of the two ruled surfaces between opposite boundaries minus the bilinear surface
+// of the corners, so it interpolates all four curves; unlike a Bézier patch it has no interior control
+// points. Its quads are written to the vertex buffer through glMapBuffer whenever a point moves.
+// Keys: drag a control point to move it; drag elsewhere rotates, shift-drag moves, wheel dollies;
+// R restores the initial curves and view.
+#include <algorithm>
+#include <vector>
+
+#include "abinitio/BezierPatch.h"
+#include "abinitio/Camera.h"
+#include "abinitio/Demo.h"
+#include "abinitio/Draw.h"
+#include "abinitio/Widgets.h"
+#include "common/PatchRenderer.h"
+
+using namespace abinitio;
+
+namespace {
+
+const vec3 background(.95f, .95f, .93f), polygonColor(.45f, .45f, .45f), pointColor(.85f, .1f, .1f),
+    curveColor(.05f, .35f, .85f), surfaceColor(.9f, .7f, .2f);
+
+// The boundary control points in order around the patch (CoonsPatch::FromRing): corners 0, 3, 6, 9
+// on a square, the curves' inner points pushed up and down so each boundary is a different S or arch.
+const vec3 initialRing[12] = {vec3(-1, -1, 0), vec3(-.33f, -1, .6f), vec3(.33f, -1, -.3f),
+                              vec3(1, -1, 0),  vec3(1, -.33f, .5f),  vec3(1, .33f, .5f),
+                              vec3(1, 1, 0),   vec3(.33f, 1, -.5f),  vec3(-.33f, 1, .3f),
+                              vec3(-1, 1, 0),  vec3(-1, .33f, -.4f), vec3(-1, -.33f, .4f)};
+
+}  // namespace
+
+class CoonsPatchDemo : public Demo {
+public:
+    bool Init() override {
+        if (!renderer.Init()) return Fail("cannot build the patch shader");
+        Reset();
+        return true;
+    }
+    void Resize(int width, int height) override { camera.Resize(width, height); }
+    // The surface (depth-tested), then the boundary curves, control polygons and points on top.
+    void Display(double) override {
+        glClearColor(background.x, background.y, background.z, 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        renderer.Use(camera.modelview, camera.persp);
+        renderer.Draw(-1, surfaceColor, false);
+        glDisable(GL_DEPTH_TEST);
+        UseDrawShader(camera.fullview, Width(), Height());
+        CoonsPatch coons = CoonsPatch::FromRing(ring);
+        std::vector<vec3> points;
+        for (const Bezier &c : coons.c) {
+            for (int i = 0; i < 3; i++) Line(c.p[i], c.p[i + 1], 1, polygonColor);
+            c.Polyline(60, points);
+            LineStrip(points, curveColor, 1, 3);
+        }
+        for (vec3 &q : ring) {
+            Disk(q, 12, pointColor);
+            if (mover.IsSet(&q)) Disk(q, 20, pointColor, 1, true);
+        }
+    }
+    // Press on a control point grabs it; anywhere else starts a camera drag.
+    void MouseButton(float x, float y, int button, bool down, int mods) override {
+        if (!down) {
+            mover.Up();
+            camera.MouseUp();
+            return;
+        }
+        vec3 *picked = Pick(x, y);
+        if (picked && button == MouseLeft) {
+            mover.Down(picked, x, y, camera.modelview, camera.persp, Width(), Height());
+        } else {
+            mover.Unset();
+            camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
+        }
+    }
+    // Drags the grabbed point (a corner moves both its curves: they share it) or the camera.
+    void MouseMove(float x, float y, int mods) override {
+        if (mover.IsDragging()) {
+            mover.Drag(x, y, camera.modelview, camera.persp, Width(), Height());
+            SetVertices();
+        } else if (camera.down)
+            camera.MouseDrag(x, y, mods & ModShift);
+    }
+    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void Key(int key, int) override {
+        if (key == 'R') Reset();
+    }
+
+private:
+    Camera camera{1, 1, vec3(-55, 0, 0), vec3(0, -.2f, -5), 30};
+    Mover mover;
+    vec3 ring[12];
+    PatchRenderer renderer;
+    const int res = 24;
+
+    // The control point under the mouse (the nearest if several), or nullptr.
+    vec3 *Pick(float x, float y) {
+        vec3 *best = nullptr;
+        float bestD = 1e30f;
+        for (vec3 &q : ring) {
+            float d = ScreenDSq(x, y, q, camera.fullview, Width(), Height());
+            if (MouseOver(x, y, q, camera.fullview, Width(), Height()) && d < bestD) best = &q, bestD = d;
+        }
+        return best;
+    }
+    void Reset() {
+        mover.Unset();
+        std::copy(initialRing, initialRing + 12, ring);
+        camera = Camera(std::max(1, Width()), std::max(1, Height()), vec3(-55, 0, 0), vec3(0, -.2f, -5), 30);
+        SetVertices();
+    }
+    // Refills the GPU buffer from the patch the ring now defines.
+    void SetVertices() {
+        CoonsPatch coons = CoonsPatch::FromRing(ring);
+        renderer.SetVertices({[coons](float s, float t, vec3 &p, vec3 &n) { coons.Vertex(s, t, p, n); }},
+                             res);
+    }
+};
+
+ABINITIO_DEMO(CoonsPatchDemo,
+              {.id = "coons-patch",
+               .chapter = 18,
+               .section = "18.1",
+               .title = "Coons patch: a surface from four draggable boundary curves",
+               .keys = "drag a control point: move it (in the plane facing you); drag elsewhere: rotate; "
+                       "shift-drag: move; wheel: dolly; R: reset"});
