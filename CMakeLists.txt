@@ -31,7 +31,7 @@ target_link_libraries(abinitio_gl PUBLIC abinitio_core PkgConfig::EPOXY PkgConfi
                       PkgConfig::FREETYPE)
 target_compile_definitions(abinitio_gl PUBLIC GLFW_INCLUDE_NONE)
 target_include_directories(abinitio_gl PRIVATE ${STB_INCLUDE_DIR})
-target_compile_definitions(abinitio_gl PRIVATE ABINITIO_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets")
+target_compile_definitions(abinitio_core PRIVATE ABINITIO_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets")
 
 # --- demos: one file each, self-registering; an OBJECT library so no registration is dropped ---
 file(GLOB DEMO_SOURCES CONFIGURE_DEPENDS demos/*.cpp)

@@ -1,32 +1,12 @@
 #include "abinitio/Texture.h"
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <vector>
 
 #include "abinitio/ImageOps.h"
 
 namespace abinitio {
-
-namespace {
-
-// True if path names a readable regular file.
-bool IsFile(const std::filesystem::path &path) {
-    std::error_code ec;
-    return std::filesystem::is_regular_file(path, ec) && access(path.c_str(), R_OK) == 0;
-}
-
-// The folder holding the running executable, or "" if /proc/self/exe cannot be read.
-std::filesystem::path ExecutableDir() {
-    std::error_code ec;
-    std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    return ec ? std::filesystem::path() : exe.parent_path();
-}
-
-}  // namespace
 
 Texture LoadTexture(const uint8_t *pixels, int width, int height, int channels, int unit, bool mipmap) {
     GLint maxSize = 0;
@@ -102,23 +82,6 @@ Texture LoadTexture(const std::string &file, int unit, bool mipmap, std::string 
 
 Texture DefaultTexture(int unit, bool mipmap) {
     return LoadTexture(Checkerboard(256, 8, vec3(.85f, .85f, .85f), vec3(.35f, .35f, .35f)), unit, mipmap);
-}
-
-std::string FindAsset(const std::string &relativePath) {
-    std::vector<std::filesystem::path> roots;
-    if (const char *env = std::getenv("ABINITIO_ASSET_DIR"); env && *env) roots.emplace_back(env);
-    // Installed or built layouts: bin/../assets, build/../assets, build/tests/../../assets.
-    std::filesystem::path dir = ExecutableDir();
-    for (int up = 0; up <= 3 && !dir.empty(); up++, dir = dir.parent_path()) {
-        roots.push_back(dir / "assets");
-        if (dir == dir.parent_path()) break;
-    }
-#ifdef ABINITIO_ASSET_DIR
-    roots.emplace_back(ABINITIO_ASSET_DIR);
-#endif
-    for (const std::filesystem::path &root : roots)
-        if (IsFile(root / relativePath)) return (root / relativePath).string();
-    return "";
 }
 
 }  // namespace abinitio

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 
+#include "abinitio/Assets.h"
 #include "abinitio/GLObjects.h"
 #include "abinitio/Image.h"
 
@@ -31,10 +32,5 @@ bool ReadTexture(const std::string &file, Texture &texture, int unit = 0, bool m
                  std::string *error = nullptr, int *width = nullptr, int *height = nullptr);
 // The built-in default asset: a 256 x 256 light and dark grey checkerboard of 8 x 8 squares.
 [[nodiscard]] Texture DefaultTexture(int unit = 0, bool mipmap = true);
-
-// The path of an asset (e.g. "fonts/OpenSans-Regular.ttf"), looked for in $ABINITIO_ASSET_DIR, in an
-// assets folder beside the executable or up to three folders above it, then in this source tree's
-// assets; "" if none has it.
-std::string FindAsset(const std::string &relativePath);
 
 }  // namespace abinitio
