@@ -1,0 +1,146 @@
+// ch21_arcball.cpp — The Quaternion Arcball (book sections 21.6-21.7)
+// The cow is turned by an arcball: the mouse moves on a virtual sphere whose outline is the circle
+// drawn about the window's centre. A drag rotates by the quaternion that carries the sphere vector
+// under the mouse-down point to the one under the mouse now (axis = their cross product, angle =
+// the angle between them); the arc between the two vectors is drawn on the sphere, its end points
+// marked, and the corner reads the drag's angle and axis. The cow's own x, y, z axes (red, green,
+// blue) show its orientation. A drag outside the circle slides on the rim: a roll about the view z.
+// Keys: drag rotates; R resets the orientation.
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "abinitio/Arcball.h"
+#include "abinitio/Demo.h"
+#include "abinitio/Draw.h"
+#include "abinitio/Mesh.h"
+#include "abinitio/Text.h"
+#include "abinitio/Texture.h"
+
+using namespace abinitio;
+
+namespace {
+
+const char *meshFile = "meshes/spot/spot_triangulated.obj";
+const vec3 background(.18f, .2f, .24f);
+const vec3 cowColor(.8f, .72f, .55f);      // tan: far from the pure axis colours
+const vec3 circleColor(.85f, .85f, .85f);  // the arcball's outline
+const vec3 arcColor(1, .8f, 0);            // the drag's arc on the sphere
+constexpr float kAxisLength = 1.25f;       // object units: the tips stand clear of the cow
+constexpr float kBallFraction = .4f;       // ball radius as a fraction of min(width, height)
+
+}  // namespace
+
+class ArcballDemo : public Demo {
+public:
+    // Reads the cow; its starting orientation is a three-quarter view.
+    bool Init() override {
+        std::string path = FindAsset(meshFile), error;
+        if (path.empty()) return Fail(std::string("cannot find asset ") + meshFile);
+        if (!cow.Read(path, &error)) return Fail(error);
+        cow.style.color = cowColor;
+        Reset();
+        return true;
+    }
+    // The ball stays centred on the window, its radius a fixed fraction of the smaller side.
+    void Resize(int width, int height) override {
+        arcball.SetCenter(vec2(width / 2.f, height / 2.f), kBallFraction * std::min(width, height));
+        persp = Perspective(30, float(width) / height, .1f, 100);
+    }
+    void Display(double) override {
+        glClearColor(background.x, background.y, background.z, 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        cow.Display(view, persp);
+        // The overlays are drawn on top: they explain the rotation and must not hide behind the cow.
+        glDisable(GL_DEPTH_TEST);
+        DrawAxes();
+        DrawBall();
+    }
+    void MouseButton(float x, float y, int button, bool down, int) override {
+        if (button != MouseLeft) return;
+        if (down) {
+            arcball.Down(x, y, cow.toWorld);
+            downPoint = currentPoint = vec2(x, y);
+        } else
+            arcball.Up();
+    }
+    void MouseMove(float x, float y, int) override {
+        if (!arcball.Dragging()) return;
+        currentPoint = vec2(x, y);
+        cow.toWorld = arcball.Drag(x, y);
+    }
+    void Key(int key, int) override {
+        if (key == 'R') Reset();
+    }
+
+private:
+    Mesh cow;
+    Arcball arcball;
+    mat4 view = Translate(0, 0, -5.5f), persp;
+    vec2 downPoint, currentPoint;
+
+    // The starting orientation: a three-quarter view of the cow from slightly above.
+    void Reset() { cow.toWorld = RotateX(15) * RotateY(145); }
+
+    // The cow's x, y and z axes as lines with a pure-coloured dot at each tip.
+    void DrawAxes() {
+        mat4 fullview = persp * view;
+        UseDrawShader(fullview, Width(), Height());
+        vec3 origin = Vec3(cow.toWorld * vec4(0, 0, 0, 1));
+        const vec3 colors[] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+        for (int i = 0; i < 3; i++) {
+            vec4 axis(0, 0, 0, 1);
+            axis[i] = kAxisLength;
+            vec3 tip = Vec3(cow.toWorld * axis);
+            // The line is a darker shade so only the dot has the pure colour.
+            Line(origin, tip, 2, colors[i] * .6f);
+            Disk(tip, 12, colors[i]);
+        }
+    }
+
+    // The ball's outline, and during a drag the arc on the sphere from the down vector to the current one.
+    void DrawBall() {
+        UseDrawShader(ScreenMode(), Width(), Height());
+        vec2 c = arcball.center;
+        float r = arcball.radius;
+        std::vector<vec2> circle;
+        for (int i = 0; i <= 96; i++) {
+            float a = 2 * Pi * i / 96;
+            circle.push_back(c + r * vec2(std::cos(a), std::sin(a)));
+        }
+        LineStrip(circle, circleColor, 1, 2);
+        float size = std::clamp(float(Height()) / 24, 8.f, 16.f);
+        if (!arcball.Dragging()) {
+            RenderText(size * .6f, size * .6f, vec3(1, 1, 1), size, "drag to rotate");
+            return;
+        }
+        // The arc is the great circle between the two sphere vectors, seen from the front (drop z).
+        vec3 v1 = arcball.BallV(downPoint), v2 = arcball.BallV(currentPoint);
+        std::vector<vec2> arc;
+        for (int i = 0; i <= 32; i++) {
+            float s = i / 32.f;
+            vec3 v = (1 - s) * v1 + s * v2;
+            float len = length(v);
+            if (len > 1e-6f) v = v / len;
+            arc.push_back(c + r * vec2(v.x, v.y));
+        }
+        LineStrip(arc, arcColor, 1, 3);
+        Disk(c + r * vec2(v1.x, v1.y), 10, arcColor);
+        Disk(c + r * vec2(v2.x, v2.y), 10, arcColor, 1, true);
+        // The drag's quaternion as an angle and an axis (in view coordinates).
+        Quaternion q = arcball.GetQ();
+        float angle = 2 * std::acos(std::clamp(q.w, -1.f, 1.f));
+        vec3 axis(q.x, q.y, q.z);
+        if (length(axis) > 1e-6f) axis = normalize(axis);
+        RenderText(size * .6f, size * .6f, vec3(1, 1, 1), size, "angle %.1f  axis (%.2f, %.2f, %.2f)",
+                   Degrees(angle), axis.x, axis.y, axis.z);
+    }
+};
+
+ABINITIO_DEMO(ArcballDemo, {.id = "arcball",
+                            .chapter = 21,
+                            .section = "21.6",
+                            .title = "The quaternion arcball: the virtual sphere, the drag arc, the rotation",
+                            .keys = "drag: rotate (outside the circle: roll); R: reset"});

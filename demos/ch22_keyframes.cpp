@@ -1,0 +1,117 @@
+// ch22_keyframes.cpp — Intermediate Frames and Exercise: Animate Keyframes (book sections 22.4, 22.6)
+// Four key frames of the cow, each a Frame {position, scale, orientation}, one per second in a loop.
+// For time t the bracketing keys are interpolated in parts (sec 22.4): the quaternion orientation
+// by slerp, scale and position linearly; the matrix is built from the parts, never by blending
+// matrix elements. Grey ghosts stand at the keys, a line traces the whole path of the origin; the
+// red dot is the cow's origin and the green dot a point on its z axis, showing its orientation.
+// Variants: spline — the higher-order interpolant the exercise asks for: the position follows a
+// closed Catmull-Rom spline through the keys (smooth at the keys, no corner), orientation still slerped.
+// Keys: Space pauses.
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "abinitio/Demo.h"
+#include "abinitio/Draw.h"
+#include "abinitio/Mesh.h"
+#include "abinitio/Quaternion.h"
+#include "abinitio/Text.h"
+#include "abinitio/Texture.h"
+
+using namespace abinitio;
+
+namespace {
+
+const char *meshFile = "meshes/spot/spot_triangulated.obj";
+const vec3 background(.18f, .2f, .24f);
+constexpr int kKeys = 4;
+const vec3 kNose(0, 0, 1.3f);  // object point marked green
+
+// The keys, one per second: positions around a loop, scales, orientations (axis, degrees).
+Frame KeyFrame(int i) {
+    const vec3 positions[kKeys] = {{-1.3f, -.6f, 0}, {-.4f, .8f, -.5f}, {1.3f, .4f, 0}, {.5f, -.8f, .6f}};
+    const float scales[kKeys] = {.45f, .6f, .4f, .55f};
+    const vec3 axes[kKeys] = {{0, 1, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}};
+    const float degrees[kKeys] = {-30, 120, 200, 60};
+    return Frame(positions[i], scales[i], Quaternion(axes[i], Radians(degrees[i])));
+}
+
+// Catmull-Rom point between p1 and p2 at u, with neighbours p0 and p3.
+vec3 CatmullRom(vec3 p0, vec3 p1, vec3 p2, vec3 p3, float u) {
+    float u2 = u * u, u3 = u2 * u;
+    return .5f *
+           (2 * p1 + (p2 - p0) * u + (2 * p0 - 5 * p1 + 4 * p2 - p3) * u2 + (3 * p1 - p0 - 3 * p2 + p3) * u3);
+}
+
+}  // namespace
+
+class KeyframesDemo : public Demo {
+public:
+    bool Init() override {
+        std::string path = FindAsset(meshFile), error;
+        if (path.empty()) return Fail(std::string("cannot find asset ") + meshFile);
+        if (!cow.Read(path, &error)) return Fail(error);
+        return true;
+    }
+    void Resize(int width, int height) override { persp = Perspective(30, float(width) / height, .1f, 100); }
+    void Display(double time) override {
+        if (!paused) t = float(std::fmod(time, double(kKeys)));
+        glClearColor(background.x, background.y, background.z, 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        cow.style.color = vec3(.45f, .45f, .48f);
+        for (int i = 0; i < kKeys; i++) {
+            cow.toWorld = KeyFrame(i).GetMatrix();
+            cow.Display(view, persp);
+        }
+        Frame f = At(t);
+        cow.toWorld = f.GetMatrix();
+        cow.style.color = vec3(.85f, .75f, .55f);
+        cow.Display(view, persp);
+        glDisable(GL_DEPTH_TEST);
+        UseDrawShader(persp * view, Width(), Height());
+        std::vector<vec3> path;
+        for (int i = 0; i <= 32 * kKeys; i++) path.push_back(At(i / 32.f).position);
+        LineStrip(path, vec3(.9f, .9f, .3f), 1, 2);
+        for (int i = 0; i < kKeys; i++) Disk(KeyFrame(i).position, 16, vec3(1, 1, 1), 1, true);
+        vec3 nose = Vec3(cow.toWorld * vec4(kNose, 1));
+        Line(f.position, nose, 2, vec3(0, .5f, 0));
+        Disk(f.position, 12, vec3(1, 0, 0));
+        Disk(nose, 12, vec3(0, 1, 0));
+        float size = std::clamp(float(Height()) / 24, 8.f, 16.f);
+        RenderText(size * .6f, size * .6f, vec3(1, 1, 1), size, "t = %.2f  %s", t,
+                   Spline() ? "Catmull-Rom position" : "linear position");
+    }
+    void Key(int key, int) override {
+        if (key == ' ') paused = !paused;
+    }
+
+private:
+    Mesh cow;
+    mat4 view = Translate(0, 0, -7) * RotateX(15), persp;
+    float t = 0;
+    bool paused = false;
+
+    bool Spline() const { return Variant() == "spline"; }
+    // The frame at time s (seconds, looping): keys i and i+1 bracket it.
+    Frame At(float s) const {
+        s = std::fmod(s, float(kKeys));
+        int i = std::min(int(s), kKeys - 1);
+        float u = s - i;
+        Frame f = Interpolate(KeyFrame(i), KeyFrame((i + 1) % kKeys), u);
+        if (Spline())
+            f.position =
+                CatmullRom(KeyFrame((i + kKeys - 1) % kKeys).position, KeyFrame(i).position,
+                           KeyFrame((i + 1) % kKeys).position, KeyFrame((i + 2) % kKeys).position, u);
+        return f;
+    }
+};
+
+ABINITIO_DEMO(KeyframesDemo,
+              {.id = "keyframes",
+               .chapter = 22,
+               .section = "22.6",
+               .title = "Key frames: Frame {position, scale, orientation} interpolated (slerp + position)",
+               .keys = "Space: pause; Tab: spline variant",
+               .variants = {{"spline", "Catmull-Rom position through the keys (higher order)"}}});
