@@ -1,0 +1,171 @@
+// ch19_bezier_lod.cpp — Extending Tessellation Resolution and Level of Detail (book secs 19.5, 19.6)
+// The teapot's 32 Bézier patches evaluated on the GPU (sec 19.3) with a tessellation control shader
+// that sets each patch's resolution from its size on the screen (the book's 19-Demo-BezierLOD): each
+// outer level is the pixel length of that boundary's control polygon over 8 pixels, clamped to 2..32,
+// and the inner levels the larger of the opposite outer levels. Neighbouring patches share their
+// boundary control points, so they agree on the shared edge's level and no crack opens. The triangles
+// are drawn as lines over the shading; dollying away (wheel) makes them fewer and the title bar shows
+// the count (a GL_PRIMITIVES_GENERATED query) and the levels' range.
+// Variants (Tab): far — the same teapot farther away: smaller on the screen, far fewer triangles; fixed — no
+// control shader, every patch at level 16 whatever its size (the count never changes); subquads — sec 19.5:
+// one patch drawn as n x n sub-quads (uvOffset, uvScale), each at level 32 and tinted in a checkerboard, so 3
+// x 3 sub-quads give 96 x 96 quads, beyond the GL_MAX_TESS_GEN_LEVEL of one patch (64); magnifier — the LOD
+// teapot with the Magnifier (sec 11.4) enlarging a window of pixels (drag it) to show the triangle density.
+// Keys: drag rotates (or moves the magnifier's window), shift-drag moves, wheel dollies;
+// + / - : finer / coarser (pixels per level, or sub-quads per side in subquads).
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "abinitio/Camera.h"
+#include "abinitio/Demo.h"
+#include "abinitio/Magnifier.h"
+#include "common/GpuBezier.h"
+
+using namespace abinitio;
+
+namespace {
+const vec3 background(.95f, .95f, .93f), teapotColor(.85f, .6f, .25f), patchColor(.25f, .45f, .95f),
+    wireColor(.25f, .12f, .02f), patchColor2(.45f, .75f, 1);
+constexpr int kSubQuadLevel = 32;
+}  // namespace
+
+class BezierLodDemo : public Demo {
+public:
+    bool Init() override {
+        if (!lod.Init(true) || !fixed.Init(false)) return Fail("cannot build the tessellation shaders");
+        std::string error;
+        if (!ReadGpuTeapot(patches, &error)) return Fail(error);
+        glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &maxLevel);
+        Reset();
+        return true;
+    }
+    void VariantChanged() override { Reset(); }
+    void Resize(int width, int height) override {
+        camera.Resize(width, height);
+        PlaceMagnifier();
+    }
+    // Shaded, then the same triangles as lines (only the shaded pass is counted).
+    void Display(double) override {
+        glClearColor(background.x, background.y, background.z, 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(1, 1);
+        GLuint triangles = Draw(false);
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        // 96 lines per side would hide the patch: sub-quads show as a checkerboard instead
+        if (Variant() != "subquads") {
+            glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+            Draw(true);
+            glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+        }
+        glDisable(GL_DEPTH_TEST);
+        char text[120];
+        if (Variant() == "subquads")
+            std::snprintf(text, sizeof(text),
+                          "%u triangles: %d x %d sub-quads at level %d = %d per side (max level %d)",
+                          triangles, subQuads, subQuads, kSubQuadLevel, subQuads * kSubQuadLevel, maxLevel);
+        else if (Variant() == "fixed")
+            std::snprintf(text, sizeof(text), "%u triangles: every patch at level 16", triangles);
+        else
+            std::snprintf(text, sizeof(text), "%u triangles: level = boundary pixels / %g, 2..32", triangles,
+                          double(pixelsPerLevel));
+        status = text;
+        if (Variant() == "magnifier")
+            magnifier.Display(int2(10, Height() - magnifier.displaySize.i2 - 10), Width(), Height());
+    }
+    void MouseButton(float x, float y, int button, bool down, int mods) override {
+        if (!down) {
+            camera.MouseUp();
+            dragMagnifier = false;
+        } else if (Variant() == "magnifier" && magnifier.Hit(x, y)) {
+            dragMagnifier = true;
+            magnifier.Down(x, y);
+        } else
+            camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
+    }
+    void MouseMove(float x, float y, int mods) override {
+        if (dragMagnifier) magnifier.Drag(x, y);
+        if (camera.down) camera.MouseDrag(x, y, mods & ModShift);
+    }
+    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void Key(int key, int) override {
+        bool finer = key == '=' || key == 334 /* GLFW_KEY_KP_ADD */, coarser = key == '-' || key == 333;
+        if (Variant() == "subquads") {
+            if (finer) subQuads = std::min(4, subQuads + 1);
+            if (coarser) subQuads = std::max(1, subQuads - 1);
+        } else {
+            if (finer) pixelsPerLevel = std::max(2.f, pixelsPerLevel / 2);
+            if (coarser) pixelsPerLevel = std::min(64.f, pixelsPerLevel * 2);
+        }
+    }
+
+private:
+    Camera camera{1, 1, vec3(20, -30, 0), vec3(0, 0, -6), 30};
+    std::vector<BezierPatch> patches;
+    BezierPatch patch;  // the subquads variant's
+    GpuBezier lod, fixed;
+    Magnifier magnifier{int2(100, 100), int2(140, 140), 7};
+    bool dragMagnifier = false;
+    float pixelsPerLevel = 8;
+    int subQuads = 3, maxLevel = 64;
+
+    // Draws the variant's patches (shaded, or flat-coloured as lines); returns the triangles made.
+    GLuint Draw(bool lines) {
+        bool sub = Variant() == "subquads";
+        GpuBezier &gpu = sub || Variant() == "fixed" ? fixed : lod;
+        gpu.Use(camera.modelview, camera.persp, Width(), Height(), sub ? float(kSubQuadLevel) : 16.f);
+        if (&gpu == &lod) SetUniform(gpu.program, "pixelsPerLevel", pixelsPerLevel);
+        gpu.Color(lines ? wireColor : teapotColor, !lines);
+        gpu.BeginCount();
+        if (sub) {
+            // sec 19.5: the tessellation is driven by (s, t) alone, so the patch splits into sub-quads
+            float scale = 1.f / subQuads;
+            for (int i = 0; i < subQuads; i++)
+                for (int j = 0; j < subQuads; j++) {
+                    gpu.SubQuad(scale * vec2(float(i), float(j)), scale);
+                    gpu.Color((i + j) % 2 ? patchColor : patchColor2);
+                    gpu.Draw(patch);
+                }
+        } else
+            for (const BezierPatch &b : patches) gpu.Draw(b);
+        return gpu.EndCount();
+    }
+    // The magnifier's window on the body below the lid; its display in the top-left corner, at most
+    // 140 pixels (a third of a small framebuffer) of 20 x 20 source pixels.
+    void PlaceMagnifier() {
+        int w = std::max(1, Width()), h = std::max(1, Height()),
+            d = std::clamp(int(.35f * std::min(w, h)), 20, 140);
+        magnifier.displaySize = int2(d, d);
+        magnifier.blockSize = std::max(1, d / 20);
+        magnifier.srcLoc = int2(int(.56f * w), int(.56f * h));
+    }
+    // The variant's view and settings.
+    void Reset() {
+        const std::string &v = Variant();
+        patch = DefaultGpuPatch();
+        pixelsPerLevel = 8;
+        subQuads = 3;
+        int w = std::max(1, Width()), h = std::max(1, Height());
+        if (v == "subquads")
+            camera = Camera(w, h, vec3(-55, 0, 0), vec3(0, -.3f, -4.5f), 30);
+        else
+            camera = Camera(w, h, vec3(20, -30, 0), vec3(0, 0, v == "far" ? -15.f : -6.f), 30);
+        PlaceMagnifier();
+    }
+};
+
+ABINITIO_DEMO(
+    BezierLodDemo,
+    {.id = "bezier-lod",
+     .chapter = 19,
+     .section = "19.6",
+     .title = "Bezier level of detail: tessellation set from screen size; sub-quads beyond the max level",
+     .keys = "drag: rotate (or move the magnifier window); shift-drag: move; wheel: dolly; "
+             "+ / -: finer / coarser; Tab: next variant",
+     .variants = {{"far", "the teapot farther away: fewer triangles"},
+                  {"fixed", "no control shader: every patch at level 16"},
+                  {"subquads", "one patch as 3 x 3 sub-quads at level 32 (96 per side, beyond the max 64)"},
+                  {"magnifier", "the Magnifier enlarges a window of pixels to show the triangle density"}}});
