@@ -1,0 +1,184 @@
+// ch19_tess_shapes.cpp — Exercise, section 19.2: a cylinder (Part A) and a torus (Part B) from a quad
+// The sphere's evaluation shader with a different function of (u, v): one quad patch, tessellated
+// (quads, equal_spacing), wraps u around an axis; for the cylinder v runs along the axis (an open tube
+// of radius 1 from y = -1 to 1), for the torus v runs around the tube (radii 1 and .4). The normal
+// comes from the same function, and the uvtest image, numbered 1-16, shows how (u, v) lands on each
+// shape (the exercise's bonus: a texture other than Earth). Two-sided lighting lights the tube's
+// inside as seen through its open ends. The title bar shows the level and the triangles that
+// GL_PRIMITIVES_GENERATED counted (2 x level x level).
+// Keys: - and = lower and raise the level (shift: halve, double; 1..64); W wireframe; drag rotates,
+// shift-drag or right-drag moves, wheel dollies.
+// Variants (Tab): torus — Part B; the default is the cylinder of Part A.
+#include <algorithm>
+#include <string>
+
+#include "abinitio/Camera.h"
+#include "abinitio/Demo.h"
+#include "abinitio/GLObjects.h"
+#include "abinitio/Texture.h"
+
+using namespace abinitio;
+
+namespace {
+
+// The book's no-op vertex shader: the evaluation shader makes every vertex.
+const char *vertexShader = R"(
+    #version 410 core
+    void main() {
+        gl_Position = vec4(0);
+    }
+)";
+
+// The exercise's functions of (u, v): a = 2 pi u around the y-axis for both; z = -sin(a) so the
+// texture reads left to right seen from outside, as on the sphere.
+const char *tessEvalShader = R"(
+    #version 410 core
+    layout (quads, equal_spacing, ccw) in;
+    uniform mat4 modelview, persp;
+    uniform bool torus = false;
+    uniform float R = 1, r = .4;   // the torus's ring and tube radii
+    out vec3 tePoint, teNormal;
+    out vec2 teUv;
+    void main() {
+        teUv = gl_TessCoord.st;
+        float pi = 3.141592, a = 2*pi*teUv.s, ca = cos(a), sa = -sin(a);
+        vec3 p, n;
+        if (torus) {
+            float b = 2*pi*teUv.t, cb = cos(b), sb = sin(b);
+            n = vec3(cb*ca, sb, cb*sa);       // around the tube
+            p = vec3(R*ca, 0, R*sa)+r*n;
+        }
+        else {
+            n = vec3(ca, 0, sa);              // out from the axis
+            p = vec3(ca, -1+2*teUv.t, sa);
+        }
+        tePoint = (modelview*vec4(p, 1)).xyz;
+        teNormal = (modelview*vec4(n, 0)).xyz;
+        gl_Position = persp*vec4(tePoint, 1);
+    }
+)";
+
+// Textured Phong shading, two-sided: the normal is turned toward the viewer.
+const char *pixelShader = R"(
+    #version 410 core
+    in vec3 tePoint, teNormal;
+    in vec2 teUv;
+    out vec4 pColor;
+    uniform sampler2D textureMap;
+    uniform bool lines = false;
+    uniform vec3 light;   // eye space
+    uniform float a = .25, ks = .4, k = 40;
+    void main() {
+        if (lines) { pColor = vec4(1, .3, .1, 1); return; }
+        vec3 N = normalize(teNormal), E = -normalize(tePoint);
+        if (dot(N, E) < 0) N = -N;
+        vec3 L = normalize(light-tePoint), R = reflect(-L, N);
+        float d = max(0, dot(N, L)), s = ks*pow(max(0, dot(R, E)), k);
+        vec3 color = texture(textureMap, teUv).rgb;
+        pColor = vec4(clamp((a+d)*color+s, 0, 1), 1);
+    }
+)";
+
+constexpr int kDefaultLevel = 32;  // 2048 triangles: a chord error under a pixel at this size
+constexpr int kMaxLevel = 64;      // GL_MAX_TESS_GEN_LEVEL is at least 64
+const vec3 kLight(-4, 5, 6);       // eye space: upper left, in front
+
+// Deletes a query object (for the GLHandle below).
+void DeleteQuery(GLuint id) { glDeleteQueries(1, &id); }
+using Query = GLHandle<DeleteQuery>;
+
+}  // namespace
+
+class TessShapes : public Demo {
+public:
+    bool Init() override {
+        program.Reset(LinkProgramViaCode(&vertexShader, nullptr, &tessEvalShader, nullptr, &pixelShader));
+        if (!program) return Fail("cannot build the tessellation program");
+        // The checkerboard default stands in if the image is missing (LoadTexture reports it).
+        textureMap = LoadTexture(FindAsset("textures/uvtest.png"), 0);
+        if (!textureMap) return Fail("cannot make the texture");
+        vao.Create();  // core profile draws need a vertex array, even with no attributes
+        glBindVertexArray(0);
+        GLuint q = 0;
+        glGenQueries(1, &q);
+        query.Reset(q);
+        return true;
+    }
+    void VariantChanged() override { level = kDefaultLevel; }
+    void Resize(int width, int height) override { camera.Resize(width, height); }
+    void Display(double) override {
+        glClearColor(.2f, .22f, .26f, 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        glUseProgram(program);
+        SetUniform(program, "modelview", camera.modelview);
+        SetUniform(program, "persp", camera.persp);
+        SetUniform(program, "torus", Variant() == "torus");
+        SetUniform(program, "light", kLight);
+        SetUniform(program, "textureMap", 0);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, textureMap);
+        // As sec 19.1: all outer and inner levels the one level, as the patch defaults.
+        float outer[] = {float(level), float(level), float(level), float(level)},
+              inner[] = {float(level), float(level)};
+        glPatchParameterfv(GL_PATCH_DEFAULT_OUTER_LEVEL, outer);
+        glPatchParameterfv(GL_PATCH_DEFAULT_INNER_LEVEL, inner);
+        glPatchParameteri(GL_PATCH_VERTICES, 4);
+        vao.Bind();
+        SetUniform(program, "lines", false);
+        glBeginQuery(GL_PRIMITIVES_GENERATED, query);
+        glDrawArrays(GL_PATCHES, 0, 4);
+        glEndQuery(GL_PRIMITIVES_GENERATED);
+        if (wireframe) {
+            // The lines a little nearer than the surface they lie on, so the depth test keeps them.
+            glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+            glEnable(GL_POLYGON_OFFSET_LINE);
+            glPolygonOffset(-1, -1);
+            SetUniform(program, "lines", true);
+            glDrawArrays(GL_PATCHES, 0, 4);
+            glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+            glDisable(GL_POLYGON_OFFSET_LINE);
+        }
+        glBindVertexArray(0);
+        GLuint triangles = 0;
+        glGetQueryObjectuiv(query, GL_QUERY_RESULT, &triangles);
+        status = "level " + std::to_string(level) + ": " + std::to_string(triangles) + " triangles";
+    }
+    void MouseButton(float x, float y, int button, bool down, int mods) override {
+        if (down)
+            camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
+        else
+            camera.MouseUp();
+    }
+    void MouseMove(float x, float y, int mods) override {
+        if (camera.down) camera.MouseDrag(x, y, mods & ModShift);
+    }
+    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    // The level keys (- and =, shift halves or doubles) and W wireframe.
+    void Key(int key, int mods) override {
+        bool shift = mods & ModShift;
+        if (key == '-') level = shift ? level / 2 : level - 1;
+        if (key == '=') level = shift ? level * 2 : level + 1;
+        level = std::clamp(level, 1, kMaxLevel);
+        if (key == 'W') wireframe = !wireframe;
+    }
+
+private:
+    Program program;
+    VertexArray vao;
+    Texture textureMap;
+    Query query;  // GL_PRIMITIVES_GENERATED around the shaded draw
+    int level = kDefaultLevel;
+    bool wireframe = false;
+    // Tilted 25 degrees toward the viewer so the cylinder's open top and the torus's hole show.
+    Camera camera{1, 1, vec3(25, 0, 0), vec3(0, 0, -6.8f), 30};
+};
+
+ABINITIO_DEMO(TessShapes, {.id = "tess-shapes",
+                           .chapter = 19,
+                           .section = "19.2",
+                           .title = "Tessellation exercise: a cylinder and a torus from a quad",
+                           .keys = "- / =: tessellation level down / up (shift: halve / double); W: "
+                                   "wireframe; drag: rotate, shift-drag or right-drag: move; wheel: dolly; "
+                                   "Tab: next variant",
+                           .variants = {{"torus", "Part B: the torus (the default is Part A's cylinder)"}}});
