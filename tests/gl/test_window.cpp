@@ -42,7 +42,7 @@ public:
                 _exit(127);
             }
             std::string socket = "/tmp/.X11-unix/X" + std::to_string(n);
-            for (int i = 0; i < 100; i++) {  // up to 5 s for the socket to appear
+            for (int i = 0; i < 300; i++) {  // up to 15 s for the socket to appear (a loaded machine)
                 if (access(socket.c_str(), F_OK) == 0) {
                     display = ":" + std::to_string(n);
                     return true;
