@@ -34,6 +34,7 @@ struct App {
     std::unique_ptr<DebugText> helpWriter;  // core-profile window only; GL objects are per context
     int swapInterval = 1;
     std::vector<DemoInfo> demos;  // what PageUp/PageDown step through: the registry, or one custom demo
+    std::string failure;          // why the current demo could not start ("" when it runs)
 };
 
 App *app = nullptr;
@@ -117,7 +118,7 @@ void PrintHelp() {
 // Draws the help text (when asked for) and the demo's status line (e.g. a shader error) over the
 // demo, each with a dark shadow so it reads on any background.
 void DrawOverlay(int width, int height) {
-    std::string status = app->runner.demo() ? app->runner.demo()->Status() : "";
+    std::string status = app->runner.demo() ? app->runner.demo()->Status() : app->failure;
     if (!app->showHelp && status.empty()) return;
     if (!app->helpWriter) app->helpWriter = std::make_unique<DebugText>();
     float scale = width >= 1000 ? 2 : width >= 600 ? 1.5f : 1;
@@ -173,8 +174,10 @@ bool StartDemo(size_t index, const std::string &variant) {
     int fw, fh;
     glfwGetFramebufferSize(app->window, &fw, &fh);
     std::string error;
+    app->failure.clear();
     if (!app->runner.Start(info, variant, fw, fh, &error)) {
         std::fprintf(stderr, "abinitio: %s\n", error.c_str());
+        app->failure = info.id + " could not start: " + error;
         return false;
     }
     if (!app->clock.IsFixed()) app->clock.Reset();
@@ -331,6 +334,11 @@ int RunWindow(const WindowOptions &options) {
         }
         if (fw > 0 && fh > 0) {  // minimised windows have a zero framebuffer: skip drawing
             state.runner.Resize(fw, fh);
+            if (!state.runner.demo()) {  // the demo could not start: an empty window says so
+                glBindFramebuffer(GL_FRAMEBUFFER, 0);
+                glClearColor(.15f, .15f, .18f, 1);
+                glClear(GL_COLOR_BUFFER_BIT);
+            }
             state.runner.Display(state.clock.Now());
             if (state.profile == Profile::Core) DrawOverlay(fw, fh);
             bool last = options.frames > 0 && frame >= options.frames;
@@ -338,14 +346,17 @@ int RunWindow(const WindowOptions &options) {
             glfwSwapBuffers(state.window);
             if (last) break;
         }
-        std::string title = "abinitio — " + state.runner.Name() + " — " +
-                            (state.runner.info() ? state.runner.info()->title : "");
+        std::string title = state.failure.empty()
+                                ? "abinitio — " + state.runner.Name() + " — " +
+                                      (state.runner.info() ? state.runner.info()->title : "")
+                                : "abinitio — " + state.failure;
         if (state.runner.demo() && !state.runner.demo()->Status().empty())
             title += " — " + state.runner.demo()->Status();
         if (title != state.lastTitle) glfwSetWindowTitle(state.window, (state.lastTitle = title).c_str());
         glfwPollEvents();
         // Switch demos here, outside GLFW's callbacks, which must not show, hide or destroy windows.
-        if (state.pending >= 0 && !StartDemo(size_t(std::exchange(state.pending, -1)), "")) code = 1;
+        // A demo that cannot start here (its message is printed) leaves an empty window; keep going.
+        if (state.pending >= 0) StartDemo(size_t(std::exchange(state.pending, -1)), "");
     }
     state.runner.Stop();
     for (GLFWwindow *w : state.windows) CloseWindow(w);
