@@ -118,5 +118,19 @@ TEST(Window, AppKeysSwitchDemosAcrossProfiles) {
     ExpectSameAsHeadless(shot, "chessboard", "checker");
 }
 
+// H shows the help overlay: light text over the top of an otherwise all-green clear.
+TEST(Window, HelpKeyShowsTheDemosKeysOnScreen) {
+    if (!OnPath("Xvfb"))
+        GTEST_SKIP() << "Xvfb is not installed (apt-get install xvfb), so no window can be tested";
+    Image shot = WindowScreenshot("help", "clear --size 200x160 --frames 4 --time 1 --events '0 key H'");
+    ASSERT_FALSE(shot.Empty());
+    int notGreenTop = 0, notGreenBottom = 0;
+    for (int y = 0; y < shot.height; y++)
+        for (int x = 0; x < shot.width; x++)
+            (y > shot.height - 40 ? notGreenTop : notGreenBottom) += !Near(Pixel(shot, x, y), 0, 255, 0, 0);
+    EXPECT_GT(notGreenTop, 100) << "no help text at the top";
+    EXPECT_EQ(notGreenBottom, 0) << "the help should cover only the top lines";
+}
+
 }  // namespace
 }  // namespace abinitio::test
