@@ -52,6 +52,16 @@ bool Near(Rgb p, int r, int g, int b, int tolerance) {
     return std::abs(p.r - r) <= tolerance && std::abs(p.g - g) <= tolerance && std::abs(p.b - b) <= tolerance;
 }
 
+std::string DragScript(vec2 a, vec2 b, const std::string &mods, bool release) {
+    auto event = [&](double time, const char *what, vec2 p) {
+        return std::to_string(time) + " " + what + " " + std::to_string(p.x) + " " + std::to_string(p.y) +
+               " " + mods + "; ";
+    };
+    std::string s = event(.05, "down", a);
+    for (int i = 1; i <= 4; i++) s += event(.05 + .05 * i, "move", lerp(a, b, i / 4.f));
+    return release ? s + event(.3, "up", b) : s;
+}
+
 double MeanDifference(const Image &a, const Image &b) {
     if (a.width != b.width || a.height != b.height || a.Empty()) return 255;
     double sum = 0;

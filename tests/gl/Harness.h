@@ -7,6 +7,7 @@
 #include <string>
 
 #include "abinitio/Headless.h"
+#include "abinitio/VecMat.h"
 
 namespace abinitio::test {
 
@@ -32,6 +33,9 @@ Rgb Pixel(const Image &image, int x, int y);
 int Distance(Rgb a, Rgb b);
 // True when every channel is within tolerance of (r, g, b).
 bool Near(Rgb p, int r, int g, int b, int tolerance = 8);
+// An events script dragging from pixel a to pixel b: down at 0.05 s, four moves 0.05 s apart, up at
+// 0.3 s (unless release is false); mods (e.g. "shift", "right") go on every event.
+std::string DragScript(vec2 a, vec2 b, const std::string &mods = "", bool release = true);
 // Mean absolute channel difference between two same-size images (0..255).
 double MeanDifference(const Image &a, const Image &b);
 // Where test output (diff images, failed renders) goes: $ABINITIO_TEST_OUTPUT or ./test-output.

@@ -55,17 +55,6 @@ Blob Find(const Image &image, F test, bool onSphere = false) {
     return blob;
 }
 
-// "t down x y; ... up" dragging from a to b in four steps.
-std::string DragScript(vec2 a, vec2 b, const std::string &mods = "") {
-    std::string s = "0.1 down " + std::to_string(a.x) + " " + std::to_string(a.y) + " " + mods;
-    for (int i = 1; i <= 4; i++) {
-        vec2 p = a + (b - a) * (i / 4.f);
-        s += "; 0." + std::to_string(i + 1) + " move " + std::to_string(p.x) + " " + std::to_string(p.y) +
-             " " + mods;
-    }
-    return s + "; 0.6 up " + std::to_string(b.x) + " " + std::to_string(b.y) + " " + mods;
-}
-
 PROBE_TEST("lights", LightsDiskIsAtTheLight) {
     Image image = Render("lights", "", kSize, kSize, 1);
     ASSERT_FALSE(image.Empty());

@@ -100,16 +100,6 @@ PROBE_TEST("bump-quad", BumpQuadNormalsVariantShowsTheNormalMap) {
     EXPECT_GT(maxG, 176);
 }
 
-// Drags from a to b in four steps.
-std::string Drag(vec2 a, vec2 b) {
-    std::string s = "0.1 down " + std::to_string(a.x) + " " + std::to_string(a.y);
-    for (int i = 1; i <= 4; i++) {
-        vec2 p = a + (b - a) * (i / 4.f);
-        s += "; 0." + std::to_string(i + 1) + " move " + std::to_string(p.x) + " " + std::to_string(p.y);
-    }
-    return s + "; 0.6 up " + std::to_string(b.x) + " " + std::to_string(b.y);
-}
-
 // Mean brightness of the wave pixels whose normal (from the normals variant) faces +x, minus those
 // facing -x; and the means of the quad's left and right halves.
 struct Sides {
@@ -137,7 +127,7 @@ Sides Measure(const Image &shaded, const Image &normals) {
 }
 
 PROBE_TEST("bump-quad", BumpQuadDraggedLightLightsTheOtherSlopes) {
-    std::string drag = Drag(LightPixel(kLight), LightPixel(kLightLeft));
+    std::string drag = DragScript(LightPixel(kLight), LightPixel(kLightLeft));
     Image before = Render("bump-quad", "", kSize, kSize, 1),
           after = Render("bump-quad", "", kSize, kSize, 1, drag);
     Image normals = Render("bump-quad", "normals", kSize, kSize, 1);

@@ -68,17 +68,6 @@ vec3 Dragged(vec3 p, vec2 to) {
     return hit;
 }
 
-// An events script dragging from pixel a to pixel b in four moves.
-std::string DragScript(vec2 a, vec2 b) {
-    std::string s = "0.05 down " + std::to_string(a.x) + " " + std::to_string(a.y);
-    for (int i = 1; i <= 4; i++) {
-        vec2 q = lerp(a, b, i / 4.f);
-        s +=
-            "; " + std::to_string(.05 + .05 * i) + " move " + std::to_string(q.x) + " " + std::to_string(q.y);
-    }
-    return s + "; 0.35 up " + std::to_string(b.x) + " " + std::to_string(b.y);
-}
-
 PROBE_TEST("bezier-curve", CurveIsDrawnWhereTheCpuCurveProjects) {
     Image image = Render("bezier-curve", "", kSize, kSize, 0);
     ASSERT_FALSE(image.Empty());

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "Harness.h"
+#include "PatchProbes.h"
 #include "abinitio/BezierPatch.h"
 #include "abinitio/Camera.h"
 #include "abinitio/Widgets.h"
@@ -15,7 +16,8 @@
 namespace abinitio::test {
 namespace {
 
-constexpr int kSize = 400;
+using namespace patches;
+
 const Camera kPatchCamera(kSize, kSize, vec3(-55, 0, 0), vec3(0, -.3f, -4.5f), 30);
 const Camera kTeapotCamera(kSize, kSize, vec3(20, -30, 0), vec3(0, 0, -6), 30);
 const Camera kCoonsCamera(kSize, kSize, vec3(-55, 0, 0), vec3(0, -.2f, -5), 30);
@@ -23,99 +25,6 @@ const vec3 kRing[12] = {vec3(-1, -1, 0), vec3(-.33f, -1, .6f), vec3(.33f, -1, -.
                         vec3(1, -1, 0),  vec3(1, -.33f, .5f),  vec3(1, .33f, .5f),
                         vec3(1, 1, 0),   vec3(.33f, 1, -.5f),  vec3(-.33f, 1, .3f),
                         vec3(-1, 1, 0),  vec3(-1, .33f, -.4f), vec3(-1, -.33f, .4f)};
-
-BezierPatch DefaultPatch() {
-    const float vals[] = {-.75f, -.25f, .25f, .75f};
-    BezierPatch b;
-    for (int i = 0; i < 4; i++)
-        for (int j = 0; j < 4; j++) b.p[i][j] = vec3(vals[i], vals[j], i % 3 == 0 || j % 3 == 0 ? .5f : 0);
-    return b;
-}
-
-bool IsBackground(Rgb p) { return Near(p, 242, 242, 237, 12); }
-// The blue shaded surface (any brightness): blue well above red.
-bool IsBlue(Rgb p) { return p.b > p.r + 40 && p.b > 60; }
-
-// Pixels covered by the projection of a surface's tessellation (res x res quads).
-template <typename Surface>
-std::vector<bool> Coverage(const Surface &surface, const Camera &camera, int res = 32) {
-    std::vector<vec3> points, normals;
-    std::vector<int3> triangles;
-    surface.Tessellate(res, points, normals, &triangles);
-    std::vector<bool> mask(kSize * kSize, false);
-    for (const int3 &t : triangles) {
-        vec2 a = ScreenPoint(points[t.i1], camera.fullview, kSize, kSize),
-             b = ScreenPoint(points[t.i2], camera.fullview, kSize, kSize),
-             c = ScreenPoint(points[t.i3], camera.fullview, kSize, kSize);
-        int x0 = std::max(0, int(std::min({a.x, b.x, c.x}))),
-            x1 = std::min(kSize - 1, int(std::max({a.x, b.x, c.x})) + 1);
-        int y0 = std::max(0, int(std::min({a.y, b.y, c.y}))),
-            y1 = std::min(kSize - 1, int(std::max({a.y, b.y, c.y})) + 1);
-        auto edge = [](vec2 p, vec2 q, vec2 r) {
-            return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
-        };
-        for (int y = y0; y <= y1; y++)
-            for (int x = x0; x <= x1; x++) {
-                vec2 q(x + .5f, y + .5f);
-                float e1 = edge(a, b, q), e2 = edge(b, c, q), e3 = edge(c, a, q);
-                if ((e1 >= 0 && e2 >= 0 && e3 >= 0) || (e1 <= 0 && e2 <= 0 && e3 <= 0))
-                    mask[y * kSize + x] = true;
-            }
-    }
-    return mask;
-}
-
-// The mask grown (d > 0) or shrunk (d < 0) by |d| pixels.
-std::vector<bool> Grow(const std::vector<bool> &mask, int d) {
-    std::vector<bool> r(mask.size());
-    int a = std::abs(d);
-    for (int y = 0; y < kSize; y++)
-        for (int x = 0; x < kSize; x++) {
-            bool any = false, all = true;
-            for (int dy = -a; dy <= a; dy++)
-                for (int dx = -a; dx <= a; dx++) {
-                    int u = std::clamp(x + dx, 0, kSize - 1), v = std::clamp(y + dy, 0, kSize - 1);
-                    any |= mask[v * kSize + u], all &= mask[v * kSize + u];
-                }
-            r[y * kSize + x] = d > 0 ? any : all;
-        }
-    return r;
-}
-
-// How many pixels inside (or outside) the mask pass the test, and how many pixels that is in all.
-template <typename F>
-int Count(const Image &image, const std::vector<bool> &mask, bool inside, F test, int *total = nullptr) {
-    int n = 0, all = 0;
-    for (int y = 0; y < kSize; y++)
-        for (int x = 0; x < kSize; x++)
-            if (mask[y * kSize + x] == inside) all++, n += test(Pixel(image, x, y));
-    if (total) *total = all;
-    return n;
-}
-
-// An events script dragging from pixel a to pixel b in four moves.
-std::string DragScript(vec2 a, vec2 b) {
-    std::string s = "0.05 down " + std::to_string(a.x) + " " + std::to_string(a.y);
-    for (int i = 1; i <= 4; i++) {
-        vec2 q = lerp(a, b, i / 4.f);
-        s +=
-            "; " + std::to_string(.05 + .05 * i) + " move " + std::to_string(q.x) + " " + std::to_string(q.y);
-    }
-    return s + "; 0.35 up " + std::to_string(b.x) + " " + std::to_string(b.y);
-}
-
-// Where the Mover puts p when the mouse drags it from its projection to pixel `to`.
-vec3 Dragged(vec3 p, vec2 to, const Camera &camera) {
-    vec3 q = p;
-    Mover m;
-    vec2 from = ScreenPoint(p, camera.fullview, kSize, kSize);
-    m.Down(&q, from.x, from.y, camera.modelview, camera.persp, kSize, kSize);
-    for (int i = 1; i <= 4; i++) {
-        vec2 r = lerp(from, to, i / 4.f);
-        m.Drag(r.x, r.y, camera.modelview, camera.persp, kSize, kSize);
-    }
-    return q;
-}
 
 PROBE_TEST("bezier-patch", PatchIsShadedWhereItsTessellationProjects) {
     Image image = Render("bezier-patch", "", kSize, kSize, 1);

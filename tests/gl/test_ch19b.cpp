@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "Harness.h"
+#include "PatchProbes.h"
 #include "abinitio/BezierPatch.h"
 #include "abinitio/Camera.h"
 #include "abinitio/DemoRunner.h"
@@ -21,55 +22,13 @@
 namespace abinitio::test {
 namespace {
 
-constexpr int kSize = 400;
+using namespace patches;
+
 const Camera kPatchCamera(kSize, kSize, vec3(-55, 0, 0), vec3(0, -.3f, -4.5f), 30);
 const Camera kTeapotCamera(kSize, kSize, vec3(20, -30, 0), vec3(0, 0, -6), 30);
 const Camera kCowCamera(kSize, kSize, vec3(15, 145, 0), vec3(0, 0, -5), 30);
 
-BezierPatch DefaultPatch() {
-    const float vals[] = {-.75f, -.25f, .25f, .75f};
-    BezierPatch b;
-    for (int i = 0; i < 4; i++)
-        for (int j = 0; j < 4; j++) b.p[i][j] = vec3(vals[i], vals[j], i % 3 == 0 || j % 3 == 0 ? .5f : 0);
-    return b;
-}
-
-bool IsBackground(Rgb p) { return Near(p, 242, 242, 237, 12); }
 bool NotBackground(Rgb p) { return !IsBackground(p); }
-// The blue shaded surface (any brightness): blue well above red.
-bool IsBlue(Rgb p) { return p.b > p.r + 40 && p.b > 60; }
-
-// Pixels covered by the projected triangles (points and triangles in world space).
-std::vector<bool> Rasterize(const std::vector<vec3> &points, const std::vector<int3> &triangles,
-                            const Camera &camera) {
-    std::vector<bool> mask(kSize * kSize, false);
-    std::vector<vec2> s(points.size());
-    for (size_t k = 0; k < points.size(); k++) s[k] = ScreenPoint(points[k], camera.fullview, kSize, kSize);
-    auto edge = [](vec2 p, vec2 q, vec2 r) { return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x); };
-    for (const int3 &t : triangles) {
-        vec2 a = s[t.i1], b = s[t.i2], c = s[t.i3];
-        int x0 = std::max(0, int(std::min({a.x, b.x, c.x}))),
-            x1 = std::min(kSize - 1, int(std::max({a.x, b.x, c.x})) + 1);
-        int y0 = std::max(0, int(std::min({a.y, b.y, c.y}))),
-            y1 = std::min(kSize - 1, int(std::max({a.y, b.y, c.y})) + 1);
-        for (int y = y0; y <= y1; y++)
-            for (int x = x0; x <= x1; x++) {
-                vec2 q(x + .5f, y + .5f);
-                float e1 = edge(a, b, q), e2 = edge(b, c, q), e3 = edge(c, a, q);
-                if ((e1 >= 0 && e2 >= 0 && e3 >= 0) || (e1 <= 0 && e2 <= 0 && e3 <= 0))
-                    mask[y * kSize + x] = true;
-            }
-    }
-    return mask;
-}
-
-// Pixels covered by the projection of a patch's CPU tessellation (res x res quads).
-std::vector<bool> Coverage(const BezierPatch &patch, const Camera &camera, int res = 32) {
-    std::vector<vec3> points, normals;
-    std::vector<int3> triangles;
-    patch.Tessellate(res, points, normals, &triangles);
-    return Rasterize(points, triangles, camera);
-}
 
 // The CPU teapot as the demos place it, projected.
 std::vector<bool> TeapotMask(const Camera &camera, bool *ok) {
@@ -86,34 +45,6 @@ std::vector<bool> TeapotMask(const Camera &camera, bool *ok) {
     return mask;
 }
 
-// The mask grown (d > 0) or shrunk (d < 0) by |d| pixels.
-std::vector<bool> Grow(const std::vector<bool> &mask, int d) {
-    std::vector<bool> r(mask.size());
-    int a = std::abs(d);
-    for (int y = 0; y < kSize; y++)
-        for (int x = 0; x < kSize; x++) {
-            bool any = false, all = true;
-            for (int dy = -a; dy <= a; dy++)
-                for (int dx = -a; dx <= a; dx++) {
-                    int u = std::clamp(x + dx, 0, kSize - 1), v = std::clamp(y + dy, 0, kSize - 1);
-                    any |= mask[v * kSize + u], all &= mask[v * kSize + u];
-                }
-            r[y * kSize + x] = d > 0 ? any : all;
-        }
-    return r;
-}
-
-// How many pixels inside (or outside) the mask pass the test, and how many pixels that is in all.
-template <typename F>
-int Count(const Image &image, const std::vector<bool> &mask, bool inside, F test, int *total = nullptr) {
-    int n = 0, all = 0;
-    for (int y = 0; y < kSize; y++)
-        for (int x = 0; x < kSize; x++)
-            if (mask[y * kSize + x] == inside) all++, n += test(Pixel(image, x, y));
-    if (total) *total = all;
-    return n;
-}
-
 // Pixels of the whole image that pass the test.
 template <typename F>
 int CountAll(const Image &image, F test) {
@@ -121,30 +52,6 @@ int CountAll(const Image &image, F test) {
     for (int y = 0; y < image.height; y++)
         for (int x = 0; x < image.width; x++) n += test(Pixel(image, x, y));
     return n;
-}
-
-// An events script dragging from pixel a to pixel b in four moves.
-std::string DragScript(vec2 a, vec2 b) {
-    std::string s = "0.05 down " + std::to_string(a.x) + " " + std::to_string(a.y);
-    for (int i = 1; i <= 4; i++) {
-        vec2 q = lerp(a, b, i / 4.f);
-        s +=
-            "; " + std::to_string(.05 + .05 * i) + " move " + std::to_string(q.x) + " " + std::to_string(q.y);
-    }
-    return s + "; 0.35 up " + std::to_string(b.x) + " " + std::to_string(b.y);
-}
-
-// Where the Mover puts p when the mouse drags it from its projection to pixel `to`.
-vec3 Dragged(vec3 p, vec2 to, const Camera &camera) {
-    vec3 q = p;
-    Mover m;
-    vec2 from = ScreenPoint(p, camera.fullview, kSize, kSize);
-    m.Down(&q, from.x, from.y, camera.modelview, camera.persp, kSize, kSize);
-    for (int i = 1; i <= 4; i++) {
-        vec2 r = lerp(from, to, i / 4.f);
-        m.Drag(r.x, r.y, camera.modelview, camera.persp, kSize, kSize);
-    }
-    return q;
 }
 
 // Runs a demo directly (through a DemoRunner, so it knows its size), delivers the wheel spin after

@@ -48,16 +48,6 @@ double RegionDifference(const Image &a, const Image &b, int x0, int x1, int y0, 
         }
     return n ? sum / n : 0;
 }
-std::string F(float v) { return std::to_string(v); }
-// "t down a; moves in four steps; up b" (no up when release is false).
-std::string DragScript(vec2 a, vec2 b, bool release = true) {
-    std::string s = "0.1 down " + F(a.x) + " " + F(a.y);
-    for (int i = 1; i <= 4; i++) {
-        vec2 p = a + (b - a) * (i / 4.f);
-        s += "; 0." + std::to_string(i + 1) + " move " + F(p.x) + " " + F(p.y);
-    }
-    return release ? s + "; 0.6 up " + F(b.x) + " " + F(b.y) : s;
-}
 vec2 Screen(vec3 p, const mat4 &view) { return ScreenPoint(p, kPersp * view, kSize, kSize); }
 
 // ---------------------------------------------------------------- arcball
@@ -121,7 +111,7 @@ PROBE_TEST("arcball", ArcballHorizontalDragTurnsAboutViewY) {
 }
 
 PROBE_TEST("arcball", ArcballArcIsDrawnDuringDrag) {
-    Image dragging = Render("arcball", "", kSize, kSize, 1, DragScript({140, 200}, {260, 200}, false));
+    Image dragging = Render("arcball", "", kSize, kSize, 1, DragScript({140, 200}, {260, 200}, "", false));
     Image still = Render("arcball", "", kSize, kSize, 1);
     ASSERT_FALSE(dragging.Empty());
     // The arc from (-60, 0, 148)/160 to (60, 0, 148)/160 passes the ball's front pole, the centre.
