@@ -114,9 +114,6 @@ const vec3 kBackground(.12f, .13f, .17f), kSky(.45f, .6f, .8f), kLineColor(1, 1,
 constexpr float kLetterDegrees = 20;  // turned so that the letter's straight edges are slanted
 const int kSampleChoices[] = {1, 2, 4, 8};
 
-void DeleteSampler(GLuint id) { glDeleteSamplers(1, &id); }
-using Sampler = GLHandle<DeleteSampler>;
-
 // A colour target of its own: single-sampled (a texture) or multisampled (a renderbuffer resolved
 // into a texture by glBlitFramebuffer, as Headless.h's OffscreenTarget does).
 struct Target {

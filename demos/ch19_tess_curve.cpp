@@ -57,10 +57,6 @@ constexpr int kMaxRes = 64;      // GL_MAX_TESS_GEN_LEVEL is at least 64
 constexpr float kDiskSize = 14;  // control points' disks, pixels
 const vec3 kPoints[4] = {{-1.2f, -.6f, 0}, {-.6f, .9f, .3f}, {.7f, .8f, -.3f}, {1.1f, -.5f, 0}};
 
-// Deletes a query object (for the GLHandle below).
-void DeleteQuery(GLuint id) { glDeleteQueries(1, &id); }
-using Query = GLHandle<DeleteQuery>;
-
 }  // namespace
 
 class TessCurve : public Demo {

@@ -16,6 +16,7 @@
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
 #include "abinitio/Texture.h"
+#include "common/QuadPatch.h"
 
 using namespace abinitio;
 
@@ -80,12 +81,7 @@ const char *pixelShader = R"(
 )";
 
 constexpr int kDefaultLevel = 32;  // 2048 triangles: a chord error under a pixel at this size
-constexpr int kMaxLevel = 64;      // GL_MAX_TESS_GEN_LEVEL is at least 64
 const vec3 kLight(-4, 5, 6);       // eye space: upper left, in front
-
-// Deletes a query object (for the GLHandle below).
-void DeleteQuery(GLuint id) { glDeleteQueries(1, &id); }
-using Query = GLHandle<DeleteQuery>;
 
 }  // namespace
 
@@ -97,14 +93,10 @@ public:
         // The checkerboard default stands in if the image is missing (LoadTexture reports it).
         textureMap = LoadTexture(FindAsset("textures/uvtest.png"), 0);
         if (!textureMap) return Fail("cannot make the texture");
-        vao.Create();  // core profile draws need a vertex array, even with no attributes
-        glBindVertexArray(0);
-        GLuint q = 0;
-        glGenQueries(1, &q);
-        query.Reset(q);
+        patch.Create();
         return true;
     }
-    void VariantChanged() override { level = kDefaultLevel; }
+    void VariantChanged() override { patch.level = kDefaultLevel; }
     void Resize(int width, int height) override { camera.Resize(width, height); }
     void Display(double) override {
         glClearColor(.2f, .22f, .26f, 1);
@@ -118,31 +110,7 @@ public:
         SetUniform(program, "textureMap", 0);
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, textureMap);
-        // As sec 19.1: all outer and inner levels the one level, as the patch defaults.
-        float outer[] = {float(level), float(level), float(level), float(level)},
-              inner[] = {float(level), float(level)};
-        glPatchParameterfv(GL_PATCH_DEFAULT_OUTER_LEVEL, outer);
-        glPatchParameterfv(GL_PATCH_DEFAULT_INNER_LEVEL, inner);
-        glPatchParameteri(GL_PATCH_VERTICES, 4);
-        vao.Bind();
-        SetUniform(program, "lines", false);
-        glBeginQuery(GL_PRIMITIVES_GENERATED, query);
-        glDrawArrays(GL_PATCHES, 0, 4);
-        glEndQuery(GL_PRIMITIVES_GENERATED);
-        if (wireframe) {
-            // The lines a little nearer than the surface they lie on, so the depth test keeps them.
-            glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-            glEnable(GL_POLYGON_OFFSET_LINE);
-            glPolygonOffset(-1, -1);
-            SetUniform(program, "lines", true);
-            glDrawArrays(GL_PATCHES, 0, 4);
-            glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-            glDisable(GL_POLYGON_OFFSET_LINE);
-        }
-        glBindVertexArray(0);
-        GLuint triangles = 0;
-        glGetQueryObjectuiv(query, GL_QUERY_RESULT, &triangles);
-        status = "level " + std::to_string(level) + ": " + std::to_string(triangles) + " triangles";
+        status = patch.Draw(program, wireframe);
     }
     void MouseButton(float x, float y, int button, bool down, int mods) override {
         if (down)
@@ -156,19 +124,14 @@ public:
     void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
     // The level keys (- and =, shift halves or doubles) and W wireframe.
     void Key(int key, int mods) override {
-        bool shift = mods & ModShift;
-        if (key == '-') level = shift ? level / 2 : level - 1;
-        if (key == '=') level = shift ? level * 2 : level + 1;
-        level = std::clamp(level, 1, kMaxLevel);
+        patch.Key(key, mods);
         if (key == 'W') wireframe = !wireframe;
     }
 
 private:
     Program program;
-    VertexArray vao;
+    QuadPatch patch{kDefaultLevel};
     Texture textureMap;
-    Query query;  // GL_PRIMITIVES_GENERATED around the shaded draw
-    int level = kDefaultLevel;
     bool wireframe = false;
     // Tilted 25 degrees toward the viewer so the cylinder's open top and the torus's hole show.
     Camera camera{1, 1, vec3(25, 0, 0), vec3(0, 0, -6.8f), 30};

@@ -19,6 +19,7 @@
 #include "abinitio/GLObjects.h"
 #include "abinitio/ImageOps.h"
 #include "abinitio/Texture.h"
+#include "common/QuadPatch.h"
 
 using namespace abinitio;
 
@@ -86,16 +87,11 @@ const char *pixelShader = R"(
 )";
 
 constexpr int kDefaultLevel = 48;       // 4608 triangles: a smooth limb, mountains resolved
-constexpr int kMaxLevel = 64;           // GL_MAX_TESS_GEN_LEVEL is at least 64
 constexpr float kDisplaceScale = .08f;  // an elevation of 1 (the highest) raises the ground by 8%
 constexpr float kBumpIncline = .04f;    // GetNormals' height scale: the relief's slopes, not its height
 constexpr float kAxisTilt = 23.4f;      // degrees, as the Earth's
 constexpr float kTurnRate = 20;         // degrees per second
 const vec3 kSun(-6, 4, 6);              // eye space: upper left, in front
-
-// Deletes a query object (for the GLHandle below).
-void DeleteQuery(GLuint id) { glDeleteQueries(1, &id); }
-using Query = GLHandle<DeleteQuery>;
 
 }  // namespace
 
@@ -115,11 +111,7 @@ public:
         heightField = LoadTexture(heights, 1);
         bumpMap = LoadTexture(GetNormals(heights, kBumpIncline), 2);
         if (!heightField || !bumpMap) return Fail("cannot make the Earth's maps");
-        vao.Create();  // core profile draws need a vertex array, even with no attributes
-        glBindVertexArray(0);
-        GLuint q = 0;
-        glGenQueries(1, &q);
-        query.Reset(q);
+        patch.Create();
         VariantChanged();
         return true;
     }
@@ -129,7 +121,7 @@ public:
         displace = !plain;
         useBump = !plain;
         wireframe = Variant() == "wireframe";
-        level = wireframe ? kDefaultLevel / 2 : kDefaultLevel;  // coarser, so the lines stay apart
+        patch.level = wireframe ? kDefaultLevel / 2 : kDefaultLevel;  // coarser, so the lines stay apart
     }
     void Resize(int width, int height) override { camera.Resize(width, height); }
     void Display(double time) override {
@@ -154,31 +146,7 @@ public:
         glActiveTexture(GL_TEXTURE2);
         glBindTexture(GL_TEXTURE_2D, bumpMap);
         glActiveTexture(GL_TEXTURE0);
-        // As sec 19.1: all outer and inner levels the one level, as the patch defaults.
-        float outer[] = {float(level), float(level), float(level), float(level)},
-              inner[] = {float(level), float(level)};
-        glPatchParameterfv(GL_PATCH_DEFAULT_OUTER_LEVEL, outer);
-        glPatchParameterfv(GL_PATCH_DEFAULT_INNER_LEVEL, inner);
-        glPatchParameteri(GL_PATCH_VERTICES, 4);
-        vao.Bind();
-        SetUniform(program, "lines", false);
-        glBeginQuery(GL_PRIMITIVES_GENERATED, query);
-        glDrawArrays(GL_PATCHES, 0, 4);
-        glEndQuery(GL_PRIMITIVES_GENERATED);
-        if (wireframe) {
-            // The lines a little nearer than the surface they lie on, so the depth test keeps them.
-            glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-            glEnable(GL_POLYGON_OFFSET_LINE);
-            glPolygonOffset(-1, -1);
-            SetUniform(program, "lines", true);
-            glDrawArrays(GL_PATCHES, 0, 4);
-            glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-            glDisable(GL_POLYGON_OFFSET_LINE);
-        }
-        glBindVertexArray(0);
-        GLuint triangles = 0;
-        glGetQueryObjectuiv(query, GL_QUERY_RESULT, &triangles);
-        status = "level " + std::to_string(level) + ": " + std::to_string(triangles) + " triangles";
+        status = patch.Draw(program, wireframe);
     }
     void MouseButton(float x, float y, int button, bool down, int mods) override {
         if (down)
@@ -192,10 +160,7 @@ public:
     void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
     // The level keys (- and =, shift halves or doubles), D displacement, B bump map, W wireframe.
     void Key(int key, int mods) override {
-        bool shift = mods & ModShift;
-        if (key == '-') level = shift ? level / 2 : level - 1;
-        if (key == '=') level = shift ? level * 2 : level + 1;
-        level = std::clamp(level, 1, kMaxLevel);
+        patch.Key(key, mods);
         if (key == 'D') displace = !displace;
         if (key == 'B') useBump = !useBump;
         if (key == 'W') wireframe = !wireframe;
@@ -203,10 +168,8 @@ public:
 
 private:
     Program program;
-    VertexArray vao;
+    QuadPatch patch{kDefaultLevel};
     Texture textureMap, heightField, bumpMap;
-    Query query;  // GL_PRIMITIVES_GENERATED around the shaded draw
-    int level = kDefaultLevel;
     bool displace = true, useBump = true, wireframe = false;
     // Head on, the globe (radius 1, up to 1.08 displaced) filling about three quarters of the height.
     Camera camera{1, 1, vec3(0, 0, 0), vec3(0, 0, -5), 30};

@@ -21,6 +21,7 @@
 #include "abinitio/GLObjects.h"
 #include "abinitio/ImageOps.h"
 #include "abinitio/Texture.h"
+#include "common/QuadPatch.h"
 
 using namespace abinitio;
 
@@ -92,13 +93,8 @@ const char *pixelShader = R"(
 
 constexpr int kMapSize = 256;         // height, normal and texture maps, pixels a side
 constexpr int kDefaultLevel = 32;     // 2048 triangles: fine enough for the noise's larger hills
-constexpr int kMaxLevel = 64;         // GL_MAX_TESS_GEN_LEVEL is at least 64
 constexpr float kHeightScale = .45f;  // displacement of a height of 1, in the quad's units (it is 2 wide)
 const vec3 kLights[3] = {{-2, 1, 2}, {2, 1.5f, 1.5f}, {0, -2.5f, 2}};  // world space, at time 0
-
-// Deletes a query object (for the GLHandle below).
-void DeleteQuery(GLuint id) { glDeleteQueries(1, &id); }
-using Query = GLHandle<DeleteQuery>;
 
 // Colour of a height (0..1): valley green, then brown rock, then snow, blended smoothly.
 vec3 Ramp(float h) {
@@ -133,18 +129,14 @@ public:
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
         }
-        vao.Create();  // core profile draws need a vertex array, even with no attributes
-        glBindVertexArray(0);
-        GLuint q = 0;
-        glGenQueries(1, &q);
-        query.Reset(q);
+        patch.Create();
         VariantChanged();
         return true;
     }
     // Each variant starts at the default level with its own displacement and line setting.
     void VariantChanged() override {
         wireframe = Variant() == "wireframe";
-        level = wireframe ? kDefaultLevel / 2 : kDefaultLevel;  // coarser, so the lines stay apart
+        patch.level = wireframe ? kDefaultLevel / 2 : kDefaultLevel;  // coarser, so the lines stay apart
         useBump = true;
     }
     void Resize(int width, int height) override { camera.Resize(width, height); }
@@ -175,31 +167,7 @@ public:
             eye[i] = vec3(h.x, h.y, h.z);
         }
         SetUniform3v(program, "lights", 3, &eye[0].x);
-        // Sec 19.1: every outer and inner level is the one level, set as the patch defaults.
-        float outer[] = {float(level), float(level), float(level), float(level)},
-              inner[] = {float(level), float(level)};
-        glPatchParameterfv(GL_PATCH_DEFAULT_OUTER_LEVEL, outer);
-        glPatchParameterfv(GL_PATCH_DEFAULT_INNER_LEVEL, inner);
-        glPatchParameteri(GL_PATCH_VERTICES, 4);
-        vao.Bind();
-        SetUniform(program, "lines", false);
-        glBeginQuery(GL_PRIMITIVES_GENERATED, query);
-        glDrawArrays(GL_PATCHES, 0, 4);
-        glEndQuery(GL_PRIMITIVES_GENERATED);
-        if (wireframe) {
-            // The lines a little nearer than the surface they lie on, so the depth test keeps them.
-            glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-            glEnable(GL_POLYGON_OFFSET_LINE);
-            glPolygonOffset(-1, -1);
-            SetUniform(program, "lines", true);
-            glDrawArrays(GL_PATCHES, 0, 4);
-            glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-            glDisable(GL_POLYGON_OFFSET_LINE);
-        }
-        glBindVertexArray(0);
-        GLuint triangles = 0;
-        glGetQueryObjectuiv(query, GL_QUERY_RESULT, &triangles);
-        status = "level " + std::to_string(level) + ": " + std::to_string(triangles) + " triangles";
+        status = patch.Draw(program, wireframe);
     }
     void MouseButton(float x, float y, int button, bool down, int mods) override {
         if (down)
@@ -213,20 +181,15 @@ public:
     void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
     // The level keys (- and =, shift halves or doubles), W wireframe, B bump map.
     void Key(int key, int mods) override {
-        bool shift = mods & ModShift;
-        if (key == '-') level = shift ? level / 2 : level - 1;
-        if (key == '=') level = shift ? level * 2 : level + 1;
-        level = std::clamp(level, 1, kMaxLevel);
+        patch.Key(key, mods);
         if (key == 'W') wireframe = !wireframe;
         if (key == 'B') useBump = !useBump;
     }
 
 private:
     Program program;
-    VertexArray vao;
+    QuadPatch patch{kDefaultLevel};
     Texture heightField, bumpMap, textureMap;
-    Query query;  // GL_PRIMITIVES_GENERATED around the shaded draw
-    int level = kDefaultLevel;
     bool wireframe = false, useBump = true;
     // Looking down on the terrain at 55 degrees from the front, the quad filling most of the window.
     Camera camera{1, 1, vec3(-55, 0, 0), vec3(0, .1f, -4.8f), 30};

@@ -128,12 +128,11 @@ public:
                 pColor = vec4(min(vec3(1), (.2 + .75 * d) * color + s), 1);
             })";
         program.Reset(LinkProgramViaCode(&vs, lod ? &tcs : nullptr, &tes, nullptr, &ps));
-        glGenQueries(1, &query);
+        GLuint q = 0;
+        glGenQueries(1, &q);
+        query.Reset(q);
         vao.Create();
         return program.Id() != 0;
-    }
-    ~GpuBezier() {
-        if (query) glDeleteQueries(1, &query);
     }
     // Makes the shader current with this view; level is the fixed resolution (without a control shader).
     void Use(const mat4 &modelview, const mat4 &persp, int width, int height, float level) {
@@ -175,7 +174,7 @@ public:
 
 private:
     VertexArray vao;
-    GLuint query = 0;
+    Query query;
     bool lod = false;  // the control shader sets the levels
 };
 

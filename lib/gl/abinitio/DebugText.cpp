@@ -1,6 +1,10 @@
 #include "abinitio/DebugText.h"
 
+// stb_easy_font is header-only and static: the functions this file does not call would warn.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
 #include <stb_easy_font.h>
+#pragma GCC diagnostic pop
 
 #include <vector>
 

@@ -46,12 +46,16 @@ inline void DeleteTexture(GLuint id) { glDeleteTextures(1, &id); }
 inline void DeleteFramebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
 inline void DeleteRenderbuffer(GLuint id) { glDeleteRenderbuffers(1, &id); }
 inline void DeleteProgramObject(GLuint id) { DeleteProgram(id); }
+inline void DeleteQuery(GLuint id) { glDeleteQueries(1, &id); }
+inline void DeleteSampler(GLuint id) { glDeleteSamplers(1, &id); }
 }  // namespace detail
 
 using Program = GLHandle<detail::DeleteProgramObject>;
 using Texture = GLHandle<detail::DeleteTexture>;
 using Framebuffer = GLHandle<detail::DeleteFramebuffer>;
 using Renderbuffer = GLHandle<detail::DeleteRenderbuffer>;
+using Query = GLHandle<detail::DeleteQuery>;  // e.g. GL_PRIMITIVES_GENERATED counts
+using Sampler = GLHandle<detail::DeleteSampler>;
 
 // A buffer object; Create() makes one, optionally filled with data.
 class Buffer : public GLHandle<detail::DeleteBuffer> {
