@@ -168,7 +168,7 @@ int Render(const Args &args) {
         return UsageError("render", error);
     RenderResult result;
     if (!RenderDemo(r, result, &error)) {
-        std::fprintf(stderr, "abinitio render: %s\n", error.c_str());
+        std::fprintf(stderr, "abinitio render: %s: %s\n", r.id.c_str(), error.c_str());
         return 1;
     }
     if (!WritePNG(o.Get("--out"), result.image, &error)) {

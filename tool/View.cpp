@@ -112,8 +112,6 @@ int View(const Args &args) {
     RenderResult result;
     std::string error;
     if (!RenderDemo(r, result, &error) || !WritePNG(o.Get("--out"), result.image, &error)) {
-        if (error.rfind("view: ", 0) == 0)
-            error.erase(0, 6);  // the runner's demo-id prefix says nothing here
         std::fprintf(stderr, "abinitio view: %s\n", error.c_str());
         return 1;
     }

@@ -49,8 +49,7 @@ bool DemoRunner::Start(const DemoInfo &info, const std::string &variant, int wid
     current->height = height > 0 ? height : 1;
     SetDrawViewport(current->width, current->height);  // Draw's screen maths must not query GL_VIEWPORT
     if (!current->Init()) {
-        if (error)
-            *error = info.id + ": " + (current->error.empty() ? "initialisation failed" : current->error);
+        if (error) *error = current->error.empty() ? "initialisation failed" : current->error;
         current.reset();
         return false;
     }

@@ -176,8 +176,8 @@ bool StartDemo(size_t index, const std::string &variant) {
     std::string error;
     app->failure.clear();
     if (!app->runner.Start(info, variant, fw, fh, &error)) {
-        std::fprintf(stderr, "abinitio: %s\n", error.c_str());
         app->failure = info.id + " could not start: " + error;
+        std::fprintf(stderr, "abinitio: %s\n", app->failure.c_str());
         return false;
     }
     if (!app->clock.IsFixed()) app->clock.Reset();
