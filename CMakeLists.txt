@@ -24,9 +24,12 @@ add_library(abinitio_core STATIC ${CORE_SOURCES})
 target_include_directories(abinitio_core PUBLIC lib/core)
 target_include_directories(abinitio_core PRIVATE ${STB_INCLUDE_DIR})
 
-file(GLOB GL_SOURCES CONFIGURE_DEPENDS lib/gl/abinitio/*.cpp)
+file(GLOB GL_SOURCES CONFIGURE_DEPENDS lib/gl/abinitio/*.cpp lib/book/*.cpp)
 add_library(abinitio_gl STATIC ${GL_SOURCES})
 target_include_directories(abinitio_gl PUBLIC lib/gl)
+# The book-style headers (GLXtras.h, VecMat.h, glad.h, ...): the book's printed code compiles
+# unchanged through them, without the abinitio:: prefix.
+target_include_directories(abinitio_gl PUBLIC lib/book)
 target_link_libraries(abinitio_gl PUBLIC abinitio_core PkgConfig::EPOXY PkgConfig::GLFW PkgConfig::EGL
                       PkgConfig::FREETYPE)
 target_compile_definitions(abinitio_gl PUBLIC GLFW_INCLUDE_NONE)

@@ -23,3 +23,9 @@ target_compile_definitions(gl_tests PRIVATE ABINITIO_SOURCE_DIR="${CMAKE_SOURCE_
 add_dependencies(gl_tests abinitio)
 gtest_discover_tests(gl_tests TEST_PREFIX "gl." DISCOVERY_TIMEOUT 120
                      PROPERTIES ENVIRONMENT "ABINITIO_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output")
+
+# The book's printed library calls, one file per chapter, compiled as printed (tests/book/).
+file(GLOB BOOK_TEST_SOURCES CONFIGURE_DEPENDS book/*.cpp)
+add_executable(book_tests ${BOOK_TEST_SOURCES})
+target_link_libraries(book_tests PRIVATE abinitio_gl GTest::gtest_main)
+gtest_discover_tests(book_tests TEST_PREFIX "book." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS book)
