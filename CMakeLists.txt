@@ -34,7 +34,6 @@ target_link_libraries(abinitio_gl PUBLIC abinitio_core PkgConfig::EPOXY PkgConfi
                       PkgConfig::FREETYPE)
 target_compile_definitions(abinitio_gl PUBLIC GLFW_INCLUDE_NONE)
 target_include_directories(abinitio_gl PRIVATE ${STB_INCLUDE_DIR})
-target_compile_definitions(abinitio_core PRIVATE ABINITIO_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets")
 
 # --- demos: one file each, self-registering; an OBJECT library so no registration is dropped ---
 file(GLOB DEMO_SOURCES CONFIGURE_DEPENDS demos/*.cpp)
@@ -50,6 +49,25 @@ file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS tool/*.cpp)
 add_executable(abinitio ${TOOL_SOURCES})
 target_link_libraries(abinitio PRIVATE abinitio_demos abinitio_gl)
 
+# --- `abinitio new`: the demos' sources, helpers, shaders, data and the project templates compiled
+# into the tool (not the library), so a student's project starts from them without this repository ---
+file(GLOB DEMO_COMMON CONFIGURE_DEPENDS demos/common/*.h)
+file(GLOB NEW_TEMPLATES CONFIGURE_DEPENDS tool/templates/*)
+abinitio_embed_text_files(NEW_DEMO_FILES NAME_PREFIX "source/demos/" ${DEMO_SOURCES})
+abinitio_embed_text_files(NEW_COMMON_FILES NAME_PREFIX "source/demos/common/" ${DEMO_COMMON})
+abinitio_embed_text_files(NEW_SHADER_FILES NAME_PREFIX "source/demos/shaders/" ${DEMO_SHADERS})
+abinitio_embed_text_files(NEW_DATA_FILES NAME_PREFIX "source/demos/data/" ${DEMO_DATA})
+abinitio_embed_text_files(NEW_TEMPLATE_FILES NAME_PREFIX "template/" ${NEW_TEMPLATES})
+set(NEW_INDEX "")  # the embedded sources' names, one a line, for `new` to search
+foreach(file ${DEMO_SOURCES} ${DEMO_COMMON} ${DEMO_SHADERS} ${DEMO_DATA})
+  file(RELATIVE_PATH name ${CMAKE_SOURCE_DIR} ${file})
+  string(APPEND NEW_INDEX "${name}\n")
+endforeach()
+file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/new/index.txt CONTENT "${NEW_INDEX}")
+abinitio_embed_text_files(NEW_INDEX_FILE NAME_PREFIX "source/" ${CMAKE_BINARY_DIR}/new/index.txt)
+target_sources(abinitio PRIVATE ${NEW_DEMO_FILES} ${NEW_COMMON_FILES} ${NEW_SHADER_FILES} ${NEW_DATA_FILES}
+               ${NEW_TEMPLATE_FILES} ${NEW_INDEX_FILE})
+
 # --- tests and benchmarks ---
 option(ABINITIO_TESTS "Build tests" ON)
 option(ABINITIO_BENCH "Build benchmarks" ON)
@@ -60,3 +78,6 @@ endif()
 if(ABINITIO_BENCH)
   add_subdirectory(bench)
 endif()
+
+# --- install, the CMake package (installed and build tree), pkg-config, cpack -G DEB ---
+include(cmake/Install.cmake)

@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "Commands.h"
-#include "Options.h"
+#include "abinitio/ToolCommands.h"
+#include "abinitio/ToolOptions.h"
 #include "abinitio/Camera.h"
 #include "abinitio/Headless.h"
 #include "abinitio/Mesh.h"
 #include "abinitio/Text.h"
 #include "abinitio/Window.h"
+#include "abinitio/Main.h"
 
 namespace abinitio::tool {
 
@@ -76,7 +77,7 @@ int View(const Args &args) {
         return 2;
     }
     if (o.help) {
-        std::puts(
+        PrintHelp(
             "usage: abinitio view FILE.obj|FILE.stl [--texture IMAGE] [--faceted] [--out FILE.png] [--size "
             "WxH]\n"
             "  shows a mesh in a window (drag: rotate, shift-drag: move, wheel: dolly, F: faceted,\n"

@@ -1,4 +1,4 @@
-#include "Commands.h"
+#include "abinitio/ToolCommands.h"
 
 #include <sys/stat.h>
 
@@ -6,11 +6,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
-#include "Options.h"
+#include "abinitio/ToolOptions.h"
+#include "abinitio/Assets.h"
 #include "abinitio/Headless.h"
 #include "abinitio/Window.h"
+#include "abinitio/Main.h"
 
 namespace abinitio::tool {
 
@@ -18,7 +21,8 @@ namespace {
 
 // Prints a usage error and returns exit code 2.
 int UsageError(const std::string &command, const std::string &why) {
-    std::fprintf(stderr, "abinitio %s: %s (see 'abinitio %s --help')\n", command.c_str(), why.c_str(),
+    const char *name = ProgramName().c_str();
+    std::fprintf(stderr, "%s %s: %s (see '%s %s --help')\n", name, command.c_str(), why.c_str(), name,
                  command.c_str());
     return 2;
 }
@@ -80,7 +84,7 @@ int List(const Args &args) {
     Options o(args, {}, {"--ids"});
     if (!o.error.empty()) return UsageError("list", o.error);
     if (o.help) {
-        std::puts(
+        PrintHelp(
             "usage: abinitio list [--ids]\n  the demos in book order: id, chapter, section, title and "
             "variants;\n"
             "  --ids prints only 'id' and 'id:variant' lines (for scripts)");
@@ -103,7 +107,7 @@ int Run(const Args &args) {
     Options o(args, {"--variant", "--size", "--frames", "--time", "--screenshot", "--events"});
     if (!o.error.empty()) return UsageError("run", o.error);
     if (o.help) {
-        std::puts(
+        PrintHelp(
             "usage: abinitio run [ID] [--variant V] [--size WxH] [--frames N --screenshot FILE.png]\n"
             "                        [--time T] [--events SCRIPT]\n"
             "  opens a window on demo ID (default: the first). In the window: PageUp/PageDown or arrows\n"
@@ -141,7 +145,7 @@ int Render(const Args &args) {
     Options o(args, {"--variant", "--size", "--time", "--out", "--events", "--samples"});
     if (!o.error.empty()) return UsageError("render", o.error);
     if (o.help) {
-        std::puts(
+        PrintHelp(
             "usage: abinitio render ID --out FILE.png [--size WxH] [--time T] [--variant V] [--events "
             "SCRIPT]\n"
             "  renders demo ID headless at time T seconds (default 0) and size WxH (default 512x512).\n"
@@ -184,7 +188,7 @@ int Gallery(const Args &args) {
     Options o(args, {"--out", "--size", "--time"});
     if (!o.error.empty()) return UsageError("gallery", o.error);
     if (o.help) {
-        std::puts(
+        PrintHelp(
             "usage: abinitio gallery [--out DIR] [--size WxH] [--time T]\n"
             "  renders every demo and variant headless (default 256x256 at T = 1 s) into DIR\n"
             "  (default ./gallery) and writes DIR/index.html; prints the page's path.");
@@ -252,7 +256,7 @@ int Info(const Args &args) {
     Options o(args, {}, {"--compat"});
     if (!o.error.empty()) return UsageError("info", o.error);
     if (o.help) {
-        std::puts(
+        PrintHelp(
             "usage: abinitio info [--compat]\n  vendor, renderer, GL and GLSL versions, profile and limits "
             "of the\n"
             "  headless OpenGL context (core profile; --compat for the compatibility profile)");
@@ -264,6 +268,11 @@ int Info(const Args &args) {
         return 1;
     }
     std::fputs(GLInfoText().c_str(), stdout);
+    // Where the run-time files come from: the install's share/abinitio, or the source tree's assets.
+    std::string font = FindAsset("fonts/Hack-Regular.ttf");
+    std::printf("assets: %s\n",
+                font.empty() ? "not found (set ABINITIO_ASSET_DIR)"
+                             : std::filesystem::path(font).parent_path().parent_path().c_str());
     return 0;
 }
 

@@ -1,4 +1,4 @@
-// Options.h: a small command-line option reader shared by the tool's commands.
+// ToolOptions.h: a small command-line option reader shared by the commands of abinitio::Main.
 #pragma once
 #include <cstdio>
 #include <map>
