@@ -52,7 +52,7 @@ install(DIRECTORY lib/core/abinitio/ lib/gl/abinitio/ DESTINATION ${CMAKE_INSTAL
         FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY lib/book/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/abinitio/book FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY assets/ DESTINATION ${ABINITIO_DATADIR})
-install(EXPORT abinitioTargets NAMESPACE abinitio:: DESTINATION ${ABINITIO_CMAKE_DIR})
+install(EXPORT abinitioTargets NAMESPACE abinitio:: FILE abinitio-targets.cmake DESTINATION ${ABINITIO_CMAKE_DIR})
 configure_package_config_file(cmake/abinitio-config.cmake.in ${CMAKE_BINARY_DIR}/install/abinitio-config.cmake
                               INSTALL_DESTINATION ${ABINITIO_CMAKE_DIR} PATH_VARS ABINITIO_DATADIR)
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/abinitio-config-version.cmake
@@ -87,4 +87,12 @@ libegl-mesa0 | libegl-vendor, libgl1-mesa-dri, \
 libglfw3-dev, libepoxy-dev, libegl-dev, libgl-dev, libfreetype-dev, pkg-config, cmake, g++")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "xvfb, ninja-build")
 set(CPACK_GENERATOR DEB)
+set(CPACK_STRIP_FILES ON)
 include(CPack)
+
+# --- the install test: install, `abinitio new`, build against the install only, render, probe ---
+if(ABINITIO_TESTS)
+  add_test(NAME install.new_projects
+           COMMAND ${CMAKE_SOURCE_DIR}/tests/install/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(install.new_projects PROPERTIES LABELS install SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()
