@@ -85,11 +85,12 @@ std::string ProjectName(const fs::path &dir) {
 // The embedded source file (e.g. "demos/ch04_triangle.cpp") that registers demo id, or "".
 std::string DemoFile(const std::string &id) {
     std::istringstream index(Text("source/index.txt"));
-    std::regex registers("\\.id\\s*=\\s*\"" + std::regex_replace(id, std::regex("[.^$|()\\[\\]{}*+?\\\\]"), "\\$&") +
-                         "\"");
+    std::regex registers("\\.id\\s*=\\s*\"" +
+                         std::regex_replace(id, std::regex("[.^$|()\\[\\]{}*+?\\\\]"), "\\$&") + "\"");
     for (std::string name; std::getline(index, name);)
-        if (name.size() > 4 && name.rfind("demos/", 0) == 0 && name.compare(name.size() - 4, 4, ".cpp") == 0 &&
-            name.find('/', 6) == std::string::npos && std::regex_search(Text("source/" + name), registers))
+        if (name.size() > 4 && name.rfind("demos/", 0) == 0 &&
+            name.compare(name.size() - 4, 4, ".cpp") == 0 && name.find('/', 6) == std::string::npos &&
+            std::regex_search(Text("source/" + name), registers))
             return name;
     return "";
 }
@@ -135,8 +136,9 @@ std::string MeasuredProbes(const std::string &id, std::string *note) {
     for (auto [x, y] : {std::pair{64, 64}, {32, 32}, {96, 96}, {32, 96}}) {
         const uint8_t *c = result.image.At(x, y);
         char line[160];
-        std::snprintf(line, sizeof line, "    {%d, %d, %d, %d, %d, true, \"as when the project was made\"},\n", x,
-                      y, c[0], c[1], c[2]);
+        std::snprintf(line, sizeof line,
+                      "    {%d, %d, %d, %d, %d, true, \"as when the project was made\"},\n", x, y, c[0], c[1],
+                      c[2]);
         probes += line;
     }
     return probes;
@@ -165,11 +167,13 @@ int New(const std::vector<std::string> &args) {
     }
     if (o.positional.size() != 1) return Refuse("needs exactly one folder (see 'abinitio new --help')", 2);
     if (o.Has("--from") && o.Has("--book")) return Refuse("--from and --book exclude each other", 2);
-    if (Text("source/index.txt").empty()) return Refuse("this program has no project templates (only the abinitio tool has)");
+    if (Text("source/index.txt").empty())
+        return Refuse("this program has no project templates (only the abinitio tool has)");
 
     fs::path dir = o.positional[0];
     std::error_code ec;
-    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) return Refuse(dir.string() + " exists and is not a folder");
+    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+        return Refuse(dir.string() + " exists and is not a folder");
     if (fs::is_directory(dir, ec) && !fs::is_empty(dir, ec))
         return Refuse(dir.string() + " is not empty; nothing was written (choose a new folder)");
 
@@ -200,7 +204,8 @@ int New(const std::vector<std::string> &args) {
             values["ID"] = id;
             values["FILE"] = "my_demo.cpp";
             values["PROBES"] =
-                "    {64, 64, 51, 51, 51, false, \"the middle is inside the triangle, not the background\"},\n"
+                "    {64, 64, 51, 51, 51, false, \"the middle is inside the triangle, not the "
+                "background\"},\n"
                 "    {4, 4, 51, 51, 51, true, \"a corner is the dark grey background\"},";
             files["demos/my_demo.cpp"] = Fill(Text("template/my_demo.cpp"), values);
         }
@@ -214,10 +219,12 @@ int New(const std::vector<std::string> &args) {
         if (!Write(dir, name, text)) return 1;
     if (!note.empty()) std::fprintf(stderr, "%s new: %s\n", ProgramName().c_str(), note.c_str());
     if (hint.empty())
-        std::fprintf(stderr, "%s new: this abinitio is neither installed nor a build tree: configure with "
-                     "-DCMAKE_PREFIX_PATH=<abinitio's prefix>\n", ProgramName().c_str());
-    std::printf("wrote %s (%zu files); build, run and test it:\n  cd %s\n", dir.string().c_str(), files.size(),
-                dir.string().c_str());
+        std::fprintf(stderr,
+                     "%s new: this abinitio is neither installed nor a build tree: configure with "
+                     "-DCMAKE_PREFIX_PATH=<abinitio's prefix>\n",
+                     ProgramName().c_str());
+    std::printf("wrote %s (%zu files); build, run and test it:\n  cd %s\n", dir.string().c_str(),
+                files.size(), dir.string().c_str());
     std::istringstream readme(files["README.md"]);
     bool inBlock = false;
     for (std::string line; std::getline(readme, line);) {

@@ -80,7 +80,8 @@ int Main(int argc, char **argv) {
     if (command == "view") return tool::View(args);
     for (const CommandInfo &c : Extra())
         if (c.name == command) return c.run(args);
-    std::fprintf(stderr, "%s: unknown command '%s'\n\n%s", Name().c_str(), command.c_str(), Named(Usage()).c_str());
+    std::fprintf(stderr, "%s: unknown command '%s'\n\n%s", Name().c_str(), command.c_str(),
+                 Named(Usage()).c_str());
     return 2;
 }
 

@@ -9,11 +9,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "abinitio/ToolOptions.h"
 #include "abinitio/Assets.h"
 #include "abinitio/Headless.h"
-#include "abinitio/Window.h"
 #include "abinitio/Main.h"
+#include "abinitio/ToolOptions.h"
+#include "abinitio/Window.h"
 
 namespace abinitio::tool {
 
@@ -270,9 +270,9 @@ int Info(const Args &args) {
     std::fputs(GLInfoText().c_str(), stdout);
     // Where the run-time files come from: the install's share/abinitio, or the source tree's assets.
     std::string font = FindAsset("fonts/Hack-Regular.ttf");
-    std::printf("assets: %s\n",
-                font.empty() ? "not found (set ABINITIO_ASSET_DIR)"
-                             : std::filesystem::path(font).parent_path().parent_path().c_str());
+    std::printf("assets: %s\n", font.empty()
+                                    ? "not found (set ABINITIO_ASSET_DIR)"
+                                    : std::filesystem::path(font).parent_path().parent_path().c_str());
     return 0;
 }
 

@@ -1,4 +1,5 @@
-// ToolCommands.h: the commands of abinitio::Main (the tool and students' programs); each takes the arguments after its name and returns an exit code.
+// ToolCommands.h: the commands of abinitio::Main (the tool and students' programs); each takes the arguments
+// after its name and returns an exit code.
 #pragma once
 #include <string>
 #include <vector>

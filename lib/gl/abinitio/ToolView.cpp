@@ -3,14 +3,14 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "abinitio/ToolCommands.h"
-#include "abinitio/ToolOptions.h"
 #include "abinitio/Camera.h"
 #include "abinitio/Headless.h"
+#include "abinitio/Main.h"
 #include "abinitio/Mesh.h"
 #include "abinitio/Text.h"
+#include "abinitio/ToolCommands.h"
+#include "abinitio/ToolOptions.h"
 #include "abinitio/Window.h"
-#include "abinitio/Main.h"
 
 namespace abinitio::tool {
 
