@@ -50,6 +50,9 @@ file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS tool/*.cpp)
 add_executable(abinitio ${TOOL_SOURCES})
 target_link_libraries(abinitio PRIVATE abinitio_demos abinitio_gl)
 
+# --- the book's complete programs, as printed (book/programs/) ---
+add_subdirectory(book/programs)
+
 # --- tests and benchmarks ---
 option(ABINITIO_TESTS "Build tests" ON)
 option(ABINITIO_BENCH "Build benchmarks" ON)

@@ -13,7 +13,7 @@ PACKAGES=(
   libfreetype-dev libstb-dev                    # text, images
   libgtest-dev libbenchmark-dev libglm-dev      # tests, benchmarks, the math oracle
   libtinyobjloader-dev                          # OBJ reader benchmark peer and test oracle
-  xvfb                                          # the window smoke test
+  xvfb libx11-dev                               # the window tests (they read the windows' pixels)
 )
 
 missing=()

@@ -1,72 +1,16 @@
 // The real window path: a GLFW window under Xvfb runs a demo for a few frames, and its
 // screenshot must match the headless render of the same demo, size and time.
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
 #include "Harness.h"
+#include "Xvfb.h"
 
 namespace abinitio::test {
 namespace {
-
-// Finds an executable on PATH.
-bool OnPath(const std::string &name) {
-    std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
-    for (size_t start = 0, end; start <= path.size(); start = end + 1) {
-        end = path.find(':', start);
-        if (end == std::string::npos) end = path.size();
-        std::string file = path.substr(start, end - start) + "/" + name;
-        if (access(file.c_str(), X_OK) == 0) return true;
-    }
-    return false;
-}
-
-// An Xvfb server on a free display number, started with -noreset (without it, connections
-// made while the server resets after its last client fail now and then).
-class Xvfb {
-public:
-    bool Start() {
-        for (int n = 90 + getpid() % 100; n < 400; n += 7) {
-            std::string lock = "/tmp/.X" + std::to_string(n) + "-lock";
-            if (access(lock.c_str(), F_OK) == 0) continue;
-            pid = fork();
-            if (pid == 0) {
-                std::string d = ":" + std::to_string(n);
-                execlp("Xvfb", "Xvfb", d.c_str(), "-screen", "0", "640x480x24", "-noreset", "-nolisten",
-                       "tcp", (char *)nullptr);
-                _exit(127);
-            }
-            std::string socket = "/tmp/.X11-unix/X" + std::to_string(n);
-            for (int i = 0; i < 300; i++) {  // up to 15 s for the socket to appear (a loaded machine)
-                if (access(socket.c_str(), F_OK) == 0) {
-                    display = ":" + std::to_string(n);
-                    return true;
-                }
-                if (waitpid(pid, nullptr, WNOHANG) == pid) break;  // it died: try another number
-                usleep(50000);
-            }
-            Stop();
-        }
-        return false;
-    }
-    void Stop() {
-        if (pid > 0) {
-            kill(pid, SIGTERM);
-            waitpid(pid, nullptr, 0);
-        }
-        pid = -1;
-    }
-    ~Xvfb() { Stop(); }
-    std::string display;
-
-private:
-    pid_t pid = -1;
-};
 
 // Runs the tool's window on a fresh Xvfb with the arguments and returns its screenshot.
 Image WindowScreenshot(const std::string &name, const std::string &args) {
