@@ -68,6 +68,9 @@ abinitio_embed_text_files(NEW_INDEX_FILE NAME_PREFIX "source/" ${CMAKE_BINARY_DI
 target_sources(abinitio PRIVATE ${NEW_DEMO_FILES} ${NEW_COMMON_FILES} ${NEW_SHADER_FILES} ${NEW_DATA_FILES}
                ${NEW_TEMPLATE_FILES} ${NEW_INDEX_FILE})
 
+# --- the book's complete programs, as printed (book/programs/) ---
+add_subdirectory(book/programs)
+
 # --- tests and benchmarks ---
 option(ABINITIO_TESTS "Build tests" ON)
 option(ABINITIO_BENCH "Build benchmarks" ON)
