@@ -18,6 +18,7 @@ using abinitio::Determinant;
 using abinitio::dot;
 using abinitio::Frustum;
 using abinitio::Inverse;
+using abinitio::Invert;
 using abinitio::InvertMatrix3x3;
 using abinitio::InvertMatrix4x4;
 using abinitio::length;

@@ -24,6 +24,7 @@ vec3 Arcball::BallV(vec2 mouse) const {
 
 // Remembers where the drag starts and the rotation and scale it starts from.
 void Arcball::Down(float x, float y, const mat4 &m) {
+    mouseDown = mouseMove = vec2(x, y);
     downV = BallV({x, y});
     start = m;
     startScale = MatrixScale(m);
@@ -32,8 +33,12 @@ void Arcball::Down(float x, float y, const mat4 &m) {
     dragging = true;
 }
 
+// The book's Down: the drag turns *m, or, without m, only gives its quaternion.
+void Arcball::Down(float x, float y) { Down(x, y, this->m ? *this->m : mat4()); }
+
 // The rotation carrying the down vector to the current one, applied (in view space) after start's.
-mat4 Arcball::Drag(float x, float y) {
+ArcballDrag Arcball::Drag(float x, float y) {
+    mouseMove = vec2(x, y);
     vec3 v1 = downV, v2 = BallV({x, y});
     vec3 axis = cross(v1, v2);
     // Parallel vectors: no rotation (and no axis to rotate about).
@@ -42,13 +47,29 @@ mat4 Arcball::Drag(float x, float y) {
         qdrag = Quaternion(axis, angle);
     } else
         qdrag = Quaternion();
-    mat4 m = start;
-    (qdrag * qstart).Normalize().SetMatrix(m, startScale);
-    return m;
+    mat4 dragged = start;
+    (qdrag * qstart).Normalize().SetMatrix(dragged, startScale);
+    if (this->m) *this->m = dragged;
+    return {dragged, qdrag};
+}
+
+// Within proximity pixels of the centre.
+bool Arcball::MouseOverCenter(float x, float y, float proximity) const {
+    vec2 dif(x - center.x, y - center.y);
+    return dot(dif, dif) < proximity * proximity;
+}
+
+// Inside the ball's circle.
+bool Arcball::MouseInSphere(float x, float y) const {
+    vec2 dif(x - center.x, y - center.y);
+    return dot(dif, dif) < radius * radius;
 }
 
 // Ends the drag; GetQ and Rotation keep the last drag's result.
-void Arcball::Up() { dragging = false; }
+void Arcball::Up() {
+    dragging = false;
+    mouseDown = mouseMove = vec2();  // as the book's Up: no arc to draw
+}
 
 // Drag rotation times start rotation, as a pure rotation matrix.
 mat4 Arcball::Rotation() const {

@@ -180,4 +180,16 @@ bool JoinC2(Bezier &a, Bezier &b, int changedPoint) {
     return true;
 }
 
+// x3 B1 + 3t x2 B2 + 3t2 x B3 + t3 B4 with x = 1 - t, as printed in sec. 16.1.
+vec3 BezierPoint(float t, vec3 b1, vec3 b2, vec3 b3, vec3 b4) {
+    float t2 = t * t, t3 = t * t2, x = 1 - t, x2 = x * x, x3 = x * x2;
+    return x3 * b1 + (3 * t * x2) * b2 + (3 * t2 * x) * b3 + t3 * b4;
+}
+
+// (-3t2+6t-3)B1 + (9t2-12t+3)B2 + (-9t2+6t)B3 + 3t2 B4 (sec. 16.2).
+vec3 BezierTangent(float t, vec3 b1, vec3 b2, vec3 b3, vec3 b4) {
+    float t2 = t * t;
+    return (-3 * t2 + 6 * t - 3) * b1 + (9 * t2 - 12 * t + 3) * b2 + (-9 * t2 + 6 * t) * b3 + (3 * t2) * b4;
+}
+
 }  // namespace abinitio

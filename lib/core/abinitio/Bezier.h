@@ -87,4 +87,10 @@ public:
 // Returns false (and changes nothing) for changedPoint outside 0..6.
 bool JoinC2(Bezier &a, Bezier &b, int changedPoint);
 
+// The book's free function (sec. 16.1, 16.7, 18.6): the point at t of the curve with control points
+// b1..b4, by the symmetric Bernstein form the book prints.
+vec3 BezierPoint(float t, vec3 b1, vec3 b2, vec3 b3, vec3 b4);
+// Its derivative dP/dt at t (sec. 16.2), used for the book's patch normals.
+vec3 BezierTangent(float t, vec3 b1, vec3 b2, vec3 b3, vec3 b4);
+
 }  // namespace abinitio

@@ -275,4 +275,51 @@ bool ReadBezierPatches(const std::string &file, std::vector<BezierPatch> &patche
     return true;
 }
 
+// C = M G M for each of x, y, z; M is the Bezier basis matrix (symmetric, so M = MT).
+void SetCoeffs(const vec3 ctrlPts[4][4], vec3 coeffs[4][4]) {
+    mat4 m(vec4(-1, 3, -3, 1), vec4(3, -6, 3, 0), vec4(-3, 3, 0, 0), vec4(1, 0, 0, 0));
+    for (int k = 0; k < 3; k++) {
+        mat4 g;
+        for (int i = 0; i < 16; i++) g[i / 4][i % 4] = ctrlPts[i / 4][i % 4][k];
+        mat4 c = m * g * m;
+        for (int i = 0; i < 16; i++) coeffs[i / 4][i % 4][k] = c[i / 4][i % 4];
+    }
+}
+
+// Four curves in s, then one in t through their points.
+vec3 PointFromCtrlPts(const vec3 ctrlPts[4][4], float s, float t) {
+    vec3 spt[4];
+    for (int i = 0; i < 4; i++)
+        spt[i] = BezierPoint(s, ctrlPts[i][0], ctrlPts[i][1], ctrlPts[i][2], ctrlPts[i][3]);
+    return BezierPoint(t, spt[0], spt[1], spt[2], spt[3]);
+}
+
+// Sum over i of t^(3-i) (s3 C[i][0] + s2 C[i][1] + s C[i][2] + C[i][3]).
+vec3 PointFromCoeffs(const vec3 coeffs[4][4], float s, float t) {
+    vec3 p;
+    float s2 = s * s, s3 = s * s2, t2 = t * t, ta[] = {t * t2, t2, t, 1};
+    for (int i = 0; i < 4; i++)
+        p += ta[i] * (s3 * coeffs[i][0] + s2 * coeffs[i][1] + s * coeffs[i][2] + coeffs[i][3]);
+    return p;
+}
+
+namespace book {
+
+// Curves in s give the point and the t-tangent; curves in t give the s-tangent.
+void BezierPatch(const vec3 ctrlPts[4][4], float s, float t, vec3 *point, vec3 *normal) {
+    vec3 spts[4], tpts[4];
+    for (int i = 0; i < 4; i++) {
+        spts[i] = BezierPoint(s, ctrlPts[i][0], ctrlPts[i][1], ctrlPts[i][2], ctrlPts[i][3]);
+        tpts[i] = BezierPoint(t, ctrlPts[0][i], ctrlPts[1][i], ctrlPts[2][i], ctrlPts[3][i]);
+    }
+    if (point) *point = BezierPoint(t, spts[0], spts[1], spts[2], spts[3]);
+    if (normal) {
+        vec3 tTan = BezierTangent(t, spts[0], spts[1], spts[2], spts[3]);
+        vec3 sTan = BezierTangent(s, tpts[0], tpts[1], tpts[2], tpts[3]);
+        *normal = normalize(cross(sTan, tTan));
+    }
+}
+
+}  // namespace book
+
 }  // namespace abinitio

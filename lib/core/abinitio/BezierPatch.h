@@ -92,4 +92,21 @@ public:
 bool ReadBezierPatches(const std::string &file, std::vector<BezierPatch> &patches,
                        std::string *error = nullptr);
 
+// The book's patch functions (sec. 18.6), on a 4x4 array of control points ctrlPts[i][j] where, as in
+// the book's PointFromCtrlPts and PointFromCoeffs, j runs with s and i with t.
+// The coefficients C = M G M of the patch, one matrix per coordinate (the book's SetCoeffs).
+void SetCoeffs(const vec3 ctrlPts[4][4], vec3 coeffs[4][4]);
+// P(s, t) by five Bezier curve evaluations (BezierPoint).
+vec3 PointFromCtrlPts(const vec3 ctrlPts[4][4], float s, float t);
+// P(s, t) from the coefficients of SetCoeffs.
+vec3 PointFromCoeffs(const vec3 coeffs[4][4], float s, float t);
+
+// The book's free function BezierPatch(s, t, &p, &n) (sec. 18.7) is in namespace book because the
+// library's class is abinitio::BezierPatch: a function of that name in namespace abinitio would hide it.
+// The book's headers (Bezier.h) put this function, not the class, in the global namespace.
+namespace book {
+// The point and unit normal (s-tangent x t-tangent, as in sec. 19.3) at (s, t).
+void BezierPatch(const vec3 ctrlPts[4][4], float s, float t, vec3 *point, vec3 *normal);
+}  // namespace book
+
 }  // namespace abinitio

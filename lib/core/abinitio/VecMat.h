@@ -315,6 +315,9 @@ bool InvertMatrix4x4(const float *in, float *out);
 // Inverse; the identity for singular input (never NaN).
 mat3 Inverse(const mat3 &m);
 mat4 Inverse(const mat4 &m);
+// The book's name for Inverse (sec. 14.2: M = P*Invert(T)).
+inline mat3 Invert(const mat3 &m) { return Inverse(m); }
+inline mat4 Invert(const mat4 &m) { return Inverse(m); }
 
 // Transpose of the inverse of the upper-left 3x3: transforms normals under non-uniform scale.
 mat3 NormalMatrix(const mat4 &m);

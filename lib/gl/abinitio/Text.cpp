@@ -511,6 +511,12 @@ vec2 RenderText(const mat4 &transform, vec3 color, float size, const char *forma
     return GetFont(size).Draw(text, transform, color, size);
 }
 
+// The text starts at (x, y) of text space, which view maps to clip space.
+vec2 RenderText(const char *text, float x, float y, vec3 color, float size, const mat4 &view) {
+    if (!text) return vec2(x, y);
+    return vec2(x, y) + GetFont(size).Draw(text, view * Translate(x, y, 0), color, size);
+}
+
 float TextWidth(std::string_view text, float size) { return GetFont(size).TextWidth(text, size); }
 
 void Number(vec3 p, const mat4 &fullview, int n, vec3 color, float size) {

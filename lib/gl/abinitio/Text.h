@@ -98,6 +98,11 @@ vec2 RenderText(vec3 p, const mat4 &fullview, vec3 color, float size, const char
 // transform to clip space, e.g. fullview * a model matrix, or ScreenMode(w, h) * Translate * RotateZ.
 vec2 RenderText(const mat4 &transform, vec3 color, float size, const char *format, ...)
     __attribute__((format(printf, 4, 5)));
+// The book's argument order (sec. 17.4: `RenderText(buf, 0, 0, vec3(0,0,0), 10, camera.fullview*f)`):
+// text (not a format) with the left end of its baseline at (x, y) of text space, where size is the em
+// height, mapped by view to clip space. ScreenMode() as view gives pixels; fullview * frame lays the
+// text in the frame's xy-plane at size units of that frame. Returns where the next glyph would go.
+vec2 RenderText(const char *text, float x, float y, vec3 color, float size, const mat4 &view);
 // Width in pixels of text in the current font at size.
 float TextWidth(std::string_view text, float size);
 // Labels 3-D point p with the number n (sec. 12.7), e.g. to number a mesh's vertices.
