@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "abinitio/Draw.h"
 #include "abinitio/Headless.h"
 #include "abinitio/Image.h"
 
@@ -22,6 +23,7 @@ public:
         if (!target.Create(w, h, 0, why)) return false;
         glBindFramebuffer(GL_FRAMEBUFFER, target.DrawFramebuffer());
         glViewport(0, 0, w, h);
+        abinitio::SetDrawViewport(w, h);  // as a window's resize callback would, for Draw's pixel sizes
         glClearColor(0, 0, 0, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         return true;

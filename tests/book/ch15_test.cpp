@@ -26,6 +26,7 @@
 #include "Misc.h"
 #include "Numbers.h"
 #include "Quaternion.h"
+#include "ReadersMesh.h"
 #include "Text.h"
 #include "VecMat.h"
 #include "Widgets.h"
@@ -47,51 +48,6 @@ static string SquareObjFile() {
     string file = bookcanvas::TempPath("ch15_square.obj");
     EXPECT_TRUE(WriteAsciiObj(file, points, triangles, &normals, &uvs));
     return file;
-}
-
-// Sec. 15.7, as printed (the <set ...> and <fill ...> placeholders, Mesh() and Draw() written here).
-class Mesh {
-public:
-    Mesh();
-    string filename;
-    vector<int3> triangles;
-    mat4 xform;        // object to world space
-    GLuint vBufferId;  // bind for display
-    void InitBuffer(char *fullpath, int id) {
-        vector<vec3> points;
-        vector<vec3> normals;
-        vector<vec2> uvs;
-        if (!ReadAsciiObj(fullpath, points, triangles, &normals, &uvs)) {
-            printf("can't read %s\n", fullpath);  // the printed format string is lost ([?])
-            return;
-        }
-        // < set vBufferId, filename >
-        vBufferId = id;
-        filename = fullpath;
-        // < fill GPU vertex buffer >
-        nPoints = (int)points.size();
-        glBindBuffer(GL_ARRAY_BUFFER, vBufferId);
-        int sizePts = nPoints * sizeof(vec3), sizeUvs = nPoints * sizeof(vec2);
-        glBufferData(GL_ARRAY_BUFFER, 2 * sizePts + sizeUvs, NULL, GL_STATIC_DRAW);
-        glBufferSubData(GL_ARRAY_BUFFER, 0, sizePts, points.data());
-        glBufferSubData(GL_ARRAY_BUFFER, sizePts, sizePts, normals.data());
-        glBufferSubData(GL_ARRAY_BUFFER, 2 * sizePts, sizeUvs, uvs.data());
-    }
-    void Draw();
-    // The application's: shader and view for Draw.
-    GLuint program = 0;
-    mat4 view;
-    int nPoints = 0;
-};
-
-Mesh::Mesh() : vBufferId(0) {}
-
-// Draws the triangles through the application's shader under view * xform.
-void Mesh::Draw() {
-    glBindBuffer(GL_ARRAY_BUFFER, vBufferId);
-    VertexAttribPointer(program, "point", 3, 0, (void *)0);
-    SetUniform(program, "view", view * xform);
-    glDrawElements(GL_TRIANGLES, 3 * (int)triangles.size(), GL_UNSIGNED_INT, triangles.data());
 }
 
 namespace {
