@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "Harness.h"
@@ -142,6 +143,76 @@ TEST(Tool, GalleryWritesAPageWithEveryDemo) {
             EXPECT_NE(html.find(d.id + "-" + v.name + ".png"), std::string::npos);
     }
     EXPECT_NE(r.output.find("[1/"), std::string::npos) << "no progress shown";
+}
+
+// A new, empty folder for `abinitio new` to write into (removed with its contents by the next run).
+std::string FreshFolder(const std::string &name) {
+    std::string dir = OutputDir() + "/new-" + name;
+    std::filesystem::remove_all(dir);
+    return dir;
+}
+
+// The text of a file, or "" if it cannot be read.
+std::string Slurp(const std::string &path) {
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST(ToolNew, BadUseExitsTwoWithAReason) {
+    struct Case {
+        const char *args, *says;
+    } cases[] = {{"new", "exactly one folder"},
+                 {"new /tmp/abinitio-new-never --from nosuch", "unknown demo 'nosuch'"},
+                 {"new /tmp/abinitio-new-never --from triangle --book", "exclude each other"},
+                 {"new /tmp/abinitio-new-never --frobnicate", "unknown option"}};
+    for (const Case &c : cases) {
+        Result r = Tool(c.args);
+        EXPECT_EQ(r.code, 2) << c.args << ": " << r.output;
+        EXPECT_NE(r.output.find(c.says), std::string::npos) << c.args << ": " << r.output;
+    }
+    EXPECT_FALSE(std::filesystem::exists("/tmp/abinitio-new-never"));
+}
+
+TEST(ToolNew, FromADemoShipsItsSourceHelpersAndShaders) {
+    std::string cube = FreshFolder("cube"), ray = FreshFolder("ray");
+    Result r = Tool("new " + cube + " --from textured-cube");
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("ctest --test-dir build"), std::string::npos)
+        << "no commands shown: " << r.output;
+    std::string demo = Slurp(cube + "/demos/ch12_textured_cube.cpp");
+    EXPECT_NE(demo.find(".id = \"textured-cube\""), std::string::npos);
+    EXPECT_FALSE(Slurp(cube + "/demos/common/Cube.h").empty()) << "the helper it includes is missing";
+    EXPECT_NE(Slurp(cube + "/CMakeLists.txt").find("find_package(abinitio REQUIRED"), std::string::npos);
+    EXPECT_NE(Slurp(cube + "/main.cpp").find("abinitio::Main(argc, argv)"), std::string::npos);
+    std::string test = Slurp(cube + "/test.cpp");
+    EXPECT_NE(test.find("as when the project was made"), std::string::npos) << "no measured probes";
+    EXPECT_NE(Slurp(cube + "/README.md").find("ctest --test-dir build"), std::string::npos);
+    for (const char *file : {"CMakeLists.txt", "main.cpp", "test.cpp", "README.md"})
+        EXPECT_EQ(Slurp(cube + "/" + file).find("@PROJECT@"), std::string::npos) << file;
+    ASSERT_EQ(Tool("new " + ray + " --from raytrace").code, 0);
+    EXPECT_FALSE(Slurp(ray + "/demos/shaders/raytrace.glsl").empty()) << "the shader it embeds is missing";
+}
+
+TEST(ToolNew, BookProgramHasItsOwnMainWindowAndBookHeaders) {
+    std::string dir = FreshFolder("book");
+    Result r = Tool("new " + dir + " --book");
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::string main = Slurp(dir + "/main.cpp");
+    for (const char *part : {"int main(", "#include <glad.h>", "#include <GLFW/glfw3.h>", "\"GLXtras.h\"",
+                             "glfwCreateWindow", "LinkProgramViaCode", "--screenshot"})
+        EXPECT_NE(main.find(part), std::string::npos) << part;
+    EXPECT_NE(Slurp(dir + "/test.cpp").find("xvfb-run"), std::string::npos);
+}
+
+TEST(ToolNew, NeverWritesIntoAFolderWithFiles) {
+    std::string dir = FreshFolder("busy");
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/main.cpp") << "mine";
+    Result r = Tool("new " + dir);
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_NE(r.output.find("not empty"), std::string::npos) << r.output;
+    EXPECT_EQ(Slurp(dir + "/main.cpp"), "mine");
+    EXPECT_FALSE(std::filesystem::exists(dir + "/CMakeLists.txt"));
 }
 
 }  // namespace
