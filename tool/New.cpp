@@ -178,7 +178,14 @@ int New(const std::vector<std::string> &args) {
         return Refuse(dir.string() + " is not empty; nothing was written (choose a new folder)");
 
     std::string project = ProjectName(dir), hint = PackageHint(), note;
-    std::map<std::string, std::string> values = {{"PROJECT", project}, {"HINT", hint}};
+    std::map<std::string, std::string> values = {
+        {"PROJECT", project},
+        {"HINT", hint},
+        {"FOUND",
+         hint.empty()
+             ? "Tell cmake where abinitio is with `-DCMAKE_PREFIX_PATH=/its/prefix` (or its build tree)."
+             : "abinitio is looked for first in `" + hint +
+                   "`; `-DCMAKE_PREFIX_PATH=/its/prefix` (or its build tree) picks another."}};
     std::map<std::string, std::string> files;  // project-relative name -> text
     if (o.Has("--book")) {
         values["FILE"] = "main.cpp";
