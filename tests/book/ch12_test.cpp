@@ -5,6 +5,8 @@
 //   12.5  uvs[i] = .5*vec2(1+points[i].x, 1+points[i].y); mat4 t = Translate(dx, dy, 0)*Scale(s)
 //         sent as "textureTransform"
 //   12.7  Number(points[n], camera.fullview, n, vec3(1, 0, 0), 12)
+//   13.8  "LoadTexture can be passed mipmap false" (chapter 13's only library call; its other printed
+//         calls are GL and GLFW)
 #include <gtest/gtest.h>
 
 #include "BookCanvas.h"

@@ -1,6 +1,8 @@
 // Chapter 15 (mesh from file): the book's printed library calls, through its own headers and without
 // a namespace, compile and do what the text says; and the class Mesh the reader writes (15.7) compiles
 // beside all the book's headers, as a student's program has it (with `using namespace std;`).
+//   15.1  ReadSTL "fills a dynamic array of vertices" (named, not printed with arguments): every three
+//         points a triangle, each with its facet's normal
 //   15.5  ReadAsciiObj(filename, points, triangles, &normals, &uvs): "&uvs is passed as the last argument"
 //   15.6  SetAxes (Transpose, mat3, Invert, normalize, int3 t.i1); textureName = LoadTexture(
 //         textureFilename, textureUnit); stbi_load, GetNormals(depthPixels, w, h), LoadTexture(
@@ -63,6 +65,20 @@ const char *meshPixel = R"(
     out vec4 pColor;
     void main() { pColor = vec4(1, 1, 0, 1); }
 )";
+
+// Sec. 15.1: ReadSTL fills dynamic arrays, three points a triangle, each with the facet's normal.
+TEST(BookCh15, ReadStlFacets) {
+    vector<vec3> square = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+    vector<int3> faces = {{0, 1, 2}, {0, 2, 3}};
+    string filename = bookcanvas::TempPath("ch15_square.stl");
+    ASSERT_TRUE(WriteSTL(filename, square, faces));
+    vector<vec3> points, normals;
+    ASSERT_TRUE(ReadSTL(filename, points, normals));
+    EXPECT_EQ(points.size(), 6u) << "2 triangles, 6 buffered vertices";
+    ASSERT_EQ(normals.size(), points.size());
+    for (vec3 n : normals) EXPECT_NEAR(n.z, 1, 1e-6);
+    EXPECT_NEAR(length(points[4] - square[2]), 0, 1e-6);
+}
 
 // Sec. 15.5: ReadAsciiObj with &uvs as the last argument.
 TEST(BookCh15, ReadAsciiObjWithUvs) {
