@@ -142,12 +142,13 @@ TEST(BookCh15, SetAxes) {
 // Sec. 15.6: texture and bump maps from files, and a bump map computed from depth pixels.
 TEST(BookCh15, TextureAndBumpMaps) {
     BOOK_CANVAS(canvas, 16, 16);
-    // A depth file of 3 channels (the book's GetNormals reads 3 bytes a pixel): a ramp along x.
+    // A depth file of 3 channels (the book's GetNormals reads 3 bytes a pixel): flat in its lower half,
+    // rising toward its top edge in the upper half (the file's rows run top down).
     string depthFile = bookcanvas::TempPath("ch15_depth.png");
     vector<unsigned char> rgb(20 * 10 * 3);
     for (int j = 0; j < 10; j++)
         for (int i = 0; i < 20; i++)
-            for (int k = 0; k < 3; k++) rgb[(j * 20 + i) * 3 + k] = (unsigned char)(i * 10);
+            for (int k = 0; k < 3; k++) rgb[(j * 20 + i) * 3 + k] = (unsigned char)(j < 5 ? (5 - j) * 40 : 0);
     ASSERT_TRUE(stbi_write_png(depthFile.c_str(), 20, 10, 3, rgb.data(), 20 * 3));
     string textureFile = bookcanvas::TempPath("ch15_texture.png");
     ASSERT_TRUE(abinitio::WritePNG(textureFile, abinitio::Image(8, 8)));
@@ -172,16 +173,32 @@ TEST(BookCh15, TextureAndBumpMaps) {
     ASSERT_NE(normalPixels, nullptr);
     normalName = LoadTexture(normalPixels, normalUnit);
     ASSERT_NE(normalName, 0u);
-    // The ramp rises 10/255 a pixel over 2/20: every normal leans toward -x, none toward y.
-    unsigned char *n = normalPixels + 3 * (5 * w + 10);
-    EXPECT_LT(n[0], 110);
-    EXPECT_NEAR(n[1], 127, 1);
-    EXPECT_GT(n[2], 200);
+    // The upper half rises toward the top: its normals lean down (green below 127), none sideways; the
+    // lower half is flat. The normal map lies the same way up as the depth file read by LoadTexture.
+    GLuint depthName = LoadTexture(filename, 2);
+    ASSERT_NE(depthName, 0u);
+    auto texels = [](GLuint name, int unit) {
+        vector<unsigned char> t(20 * 10 * 4);
+        glActiveTexture(GL_TEXTURE0 + unit);
+        glBindTexture(GL_TEXTURE_2D, name);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, t.data());
+        return t;  // rows bottom up, as textures are
+    };
+    vector<unsigned char> depthTex = texels(depthName, 2), normalTex = texels(normalName, normalUnit);
+    int upper = 4 * (8 * 20 + 10), lower = 4 * (1 * 20 + 10);  // texels (10, 8) and (10, 1)
+    EXPECT_GT(depthTex[upper], 0) << "the depth file's top is at the texture's top";
+    EXPECT_EQ(depthTex[lower], 0);
+    EXPECT_LT(normalTex[upper + 1], 110) << "sloped normals there too";
+    EXPECT_NEAR(normalTex[upper + 0], 127, 1);
+    EXPECT_NEAR(normalTex[lower + 1], 127, 1) << "flat at the bottom";
+    EXPECT_EQ(normalTex[lower + 2], 255);
     GLint texW = 0;
     glActiveTexture(GL_TEXTURE0 + normalUnit);
     glBindTexture(GL_TEXTURE_2D, normalName);
     glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &texW);
     EXPECT_EQ(texW, w);
+    glDeleteTextures(1, &depthName);
     delete[] normalPixels;
     stbi_image_free(depthPixels);  // the book writes delete [] depthPixels; stbi_load's memory is malloc'd
 

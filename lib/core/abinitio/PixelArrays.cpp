@@ -47,16 +47,20 @@ void ForgetPixelArray(const unsigned char *pixels) {
     Records().erase(pixels);
 }
 
-// The loop of sec. 14.1 (with 2.f/width: the printed integer 2/imgWidth would be 0).
-unsigned char *GetNormals(const unsigned char *depthPixels, int width, int height, int channels,
-                          float depthIncline) {
+namespace {
+
+// The loop of sec. 14.1 (with 2.f/width: the printed integer 2/imgWidth would be 0); output rows bottom
+// up, from depth rows top down (topRowFirst, as stbi_load gives them) or bottom up.
+unsigned char *MakeNormals(const unsigned char *depthPixels, int width, int height, int channels,
+                           float depthIncline, bool topRowFirst) {
     if (!depthPixels || width <= 0 || height <= 0 || channels < 1 || channels > 4) {
         std::fprintf(stderr, "GetNormals: no pixels or a bad size (%d x %d, %d channels)\n", width, height,
                      channels);
         return nullptr;
     }
     auto z = [&](int i, int j) {
-        return depthIncline * depthPixels[(size_t(j) * width + i) * channels] / 255.f;
+        size_t row = topRowFirst ? height - 1 - j : j;
+        return depthIncline * depthPixels[(row * width + i) * channels] / 255.f;
     };
     unsigned char *normalPixels = new unsigned char[size_t(width) * height * 3];
     unsigned char *n = normalPixels;
@@ -75,6 +79,14 @@ unsigned char *GetNormals(const unsigned char *depthPixels, int width, int heigh
     return normalPixels;
 }
 
+}  // namespace
+
+// Depth pixels as stbi_load gives them (top row first); normals bottom row first, as textures take them.
+unsigned char *GetNormals(const unsigned char *depthPixels, int width, int height, int channels,
+                          float depthIncline) {
+    return MakeNormals(depthPixels, width, height, channels, depthIncline, true);
+}
+
 // Reads the file as RGBA (bottom row first) and converts its red channel.
 unsigned char *GetNormals(const char *depthFilename, int *width, int *height, float depthIncline) {
     Image depth;
@@ -85,7 +97,7 @@ unsigned char *GetNormals(const char *depthFilename, int *width, int *height, fl
     }
     if (width) *width = depth.width;
     if (height) *height = depth.height;
-    return GetNormals(depth.pixels.data(), depth.width, depth.height, 4, depthIncline);
+    return MakeNormals(depth.pixels.data(), depth.width, depth.height, 4, depthIncline, false);
 }
 
 }  // namespace abinitio

@@ -20,12 +20,15 @@ bool PixelArraySize(const unsigned char *pixels, PixelArrayInfo &info);
 void ForgetPixelArray(const unsigned char *pixels);
 
 // The book's GetNormals(depthPixels, w, h) (sec. 15.6): the normal map of a height map of width x height
-// pixels of `channels` bytes (3 as the book's sec. 14.1 code reads them; the height is the first byte),
-// rows in the order given. Central differences inside, one-sided at the edges, over the canonical
-// square (-1,-1)..(1,1) with heights 0..1 scaled by depthIncline. Each normal is 3 bytes as in
-// sec. 14.1: red = 127.5 (x + 1), green = 127.5 (y + 1), blue = 255 z (the book's BumpNormal decodes
-// them). Returns new[]-allocated width*height*3 bytes that the caller frees with delete[], or null
-// (with a message on stderr) if the arguments are unusable.
+// pixels of `channels` bytes (3 as the book's sec. 14.1 code reads them; the height is the first byte)
+// with the top row first, as the book's stbi_load gives them. Central differences inside, one-sided at
+// the edges, over the canonical square (-1,-1)..(1,1) with heights 0..1 scaled by depthIncline, y up
+// the image. Each normal is 3 bytes as in sec. 14.1: red = 127.5 (x + 1), green = 127.5 (y + 1),
+// blue = 255 z (the book's BumpNormal decodes them). The rows come out bottom row first, as textures
+// take pixels, so LoadTexture(normalPixels, unit) lies the same way up as LoadTexture(filename, unit)
+// of the matching texture file (sec. 15.6's paired depth and texture maps). Returns new[]-allocated
+// width*height*3 bytes that the caller frees with delete[], or null (with a message on stderr) if the
+// arguments are unusable.
 unsigned char *GetNormals(const unsigned char *depthPixels, int width, int height, int channels = 3,
                           float depthIncline = 1);
 // The book's GetNormals(filename) (sec. 14.1): the normal map of a height-map file (PNG, JPEG, TGA,
