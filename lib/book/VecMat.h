@@ -12,6 +12,7 @@ using abinitio::vec2;
 using abinitio::vec3;
 using abinitio::vec4;
 
+using abinitio::Cross;
 using abinitio::cross;
 using abinitio::Degrees;
 using abinitio::Determinant;
@@ -26,6 +27,7 @@ using abinitio::LookAt;
 using abinitio::LookTowards;
 using abinitio::MatrixOrigin;
 using abinitio::MatrixScale;
+using abinitio::Normalize;
 using abinitio::normalize;
 using abinitio::NormalMatrix;
 using abinitio::Orthographic;

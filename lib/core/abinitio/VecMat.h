@@ -58,6 +58,8 @@ struct vec2 {
     bool operator!=(const vec2 &v) const { return !(*this == v); }
 };
 
+struct vec4;
+
 struct vec3 {
     float x, y, z;
     // Zero vector.
@@ -70,6 +72,9 @@ struct vec3 {
     explicit vec3(const float *v) : x(v[0]), y(v[1]), z(v[2]) {}
     // Promotion of a 2-D point or direction.
     vec3(const vec2 &v, float z = 0) : x(v.x), y(v.y), z(z) {}
+    // Drops w, with no perspective divide: the book writes vec3 p = m*vec4(p, 1) (sec. 6.7) for
+    // affine m, whose w stays 1. Implicit, as the book relies on.
+    vec3(const vec4 &v);
     // Component access by index (0..2).
     float &operator[](int i) { return (&x)[i]; }
     const float &operator[](int i) const { return (&x)[i]; }
@@ -132,6 +137,8 @@ struct vec4 {
     bool operator!=(const vec4 &v) const { return !(*this == v); }
 };
 
+inline vec3::vec3(const vec4 &v) : x(v.x), y(v.y), z(v.z) {}
+
 // Scalar on the left, as in 2*v or (1-t)*a.
 inline vec2 operator*(float s, const vec2 &v) { return v * s; }
 inline vec3 operator*(float s, const vec3 &v) { return v * s; }
@@ -167,6 +174,13 @@ inline vec4 normalize(const vec4 &v) {
     float l = length(v);
     return l > 0 ? v / l : v;
 }
+
+// The book's capitalised spellings (sec. 9.2: Normalize(Cross(p3-p2, p2-p1))), the same functions.
+inline vec2 Normalize(const vec2 &v) { return normalize(v); }
+inline vec3 Normalize(const vec3 &v) { return normalize(v); }
+inline vec4 Normalize(const vec4 &v) { return normalize(v); }
+inline vec3 Cross(const vec3 &a, const vec3 &b) { return cross(a, b); }
+inline float Cross(const vec2 &a, const vec2 &b) { return cross(a, b); }
 
 // Linear interpolation: a at t = 0, b at t = 1.
 inline vec2 lerp(const vec2 &a, const vec2 &b, float t) { return a + (b - a) * t; }

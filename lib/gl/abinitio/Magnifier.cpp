@@ -151,6 +151,17 @@ void Magnifier::Display(int2 displayLoc, int width, int height, bool showSrcWind
     if (scissor) glEnable(GL_SCISSOR_TEST);
 }
 
+// The width x height form draws in a viewport at the origin; a viewport elsewhere is widened to the
+// framebuffer's corner for the call and restored after, so displayLoc stays in framebuffer pixels.
+void Magnifier::Display(int2 displayLoc, bool showSrcWindow) {
+    GLint vp[4] = {0, 0, 0, 0};
+    glGetIntegerv(GL_VIEWPORT, vp);
+    int width = vp[0] + vp[2], height = vp[1] + vp[3];
+    glViewport(0, 0, width, height);
+    Display(displayLoc, width, height, showSrcWindow);
+    glViewport(vp[0], vp[1], vp[2], vp[3]);
+}
+
 // Deletes the GL objects; the next Display makes them again.
 void Magnifier::Release() {
     program.Reset();

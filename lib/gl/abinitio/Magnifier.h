@@ -4,6 +4,7 @@
 //
 //   Magnifier mag(xSource, ySource, xDispSize, yDispSize, pSize);  // as in the book
 //   mag.Display(int2(10, 10), width, height);                      // at the end of Display
+//   mag.Display(int2(10, 10));                                     // the book's: reads the viewport
 #pragma once
 #include "abinitio/Draw.h"
 
@@ -25,6 +26,9 @@ public:
     // of the window outside the framebuffer show dark grey. Draws on top (no depth test); restores
     // the caller's bindings. showSrcWindow outlines the source window too.
     void Display(int2 displayLoc, int width, int height, bool showSrcWindow = true);
+    // The book's form, Magnifier::Display(loc) (sec. 11.4): the size is the current viewport's extent
+    // (GL_VIEWPORT, from the framebuffer's lower left), as the book's library reads it.
+    void Display(int2 displayLoc, bool showSrcWindow = true);
 
     // How many source pixels across and up the window holds.
     int2 SourceSize() const;
