@@ -50,7 +50,10 @@ void InitVertexBuffer() {
 
 // Sec. 9.2: every face's normal is a unit axis, and the same for its four vertices.
 TEST(BookCh09, FaceNormalsFromNormalizeCross) {
-    InitVertexBuffer();  // no GL needed for the loop; the buffer calls are checked below
+    BOOK_GL_OR_SKIP(booktest::Profile::Core);  // InitVertexBuffer ends with the buffer calls
+    InitVertexBuffer();
+    EXPECT_EQ(PrintGLErrors(), 0);
+    glDeleteBuffers(1, &vBuffer);
     for (int i = 0; i < 6; i++) {
         vec3 nrm = vertices[4 * i].normal;
         EXPECT_NEAR(length(nrm), 1, 1e-6f) << "face " << i;

@@ -247,3 +247,16 @@ TEST(BookCh11Magnifier, DisplayAtLoc) {
 }
 
 }  // namespace
+
+namespace {
+
+// The map under the book's forms: a 200 x 100 window over a 400 x 200 framebuffer (scale 2).
+TEST(BookCh11Mapping, CursorToFramebufferAtContentScale2) {
+    abinitio::book::WindowSizes sizes{200, 100, 400, 200};
+    vec2 p = abinitio::book::CursorToFramebuffer(50, 25, sizes);
+    EXPECT_EQ(p, vec2(100, 150)) << "x doubled; y from the top (25) becomes 200 - 50 from the bottom";
+    EXPECT_EQ(abinitio::book::CursorToFramebuffer(0, 0, sizes), vec2(0, 200)) << "upper-left corner";
+    EXPECT_EQ(abinitio::book::ContentScale(sizes), 2);
+}
+
+}  // namespace
