@@ -107,4 +107,5 @@ ABINITIO_DEMO(RayTrace,
                .keys = "Tab: next variant; edit demos/shaders/raytrace.glsl to change the picture",
                .variants = {{"mirrors", "exercise 1: all spheres reflective, up to five bounces"},
                             {"glass", "exercise 2: the middle sphere is glass and refracts"},
-                            {"bounce", "exercise 3: the middle sphere bounces instead of orbiting"}}});
+                            {"bounce", "exercise 3: the middle sphere bounces instead of orbiting"}},
+               .animates = true});

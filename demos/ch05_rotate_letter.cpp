@@ -132,4 +132,5 @@ ABINITIO_DEMO(RotateLetter,
                .title = "A rotating letter",
                .keys = "A: faster, D: slower, R: reverse, S: reset speed; Tab: next variant",
                .variants = {{"scale", "bonus 1: the letter also scales over time"},
-                            {"multi", "bonus 4: several letters, each rotating about its centre"}}});
+                            {"multi", "bonus 4: several letters, each rotating about its centre"}},
+               .animates = true});

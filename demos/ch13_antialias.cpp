@@ -213,6 +213,8 @@ public:
         magLeft.srcLoc = Variant() == "lines" ? CubeEdgePoint() : StemEdgePoint();
         magRight.srcLoc = magLeft.srcLoc + int2(half, 0);
     }
+    // Only the mipmap floors move with time; the line and letter comparisons hold still.
+    bool Animating() const override { return Variant() == "mipmap"; }
     void Display(double time) override {
         if (Variant() == "mipmap") {
             DisplayFloors(time);
@@ -493,4 +495,5 @@ ABINITIO_DEMO(Antialias,
                        "S (lines): smooth lines or super-sampling at right; F (mipmap): one "
                        "filter full-window; Tab: next variant",
                .variants = {{"lines", "sec 13.3: aliased vs coverage-blended (GL_LINE_SMOOTH) lines"},
-                            {"mipmap", "sec 13.4-13.7: nearest, linear and mipmapped texture"}}});
+                            {"mipmap", "sec 13.4-13.7: nearest, linear and mipmapped texture"}},
+               .animates = true});

@@ -177,4 +177,5 @@ ABINITIO_DEMO(BezierCurve,
                .keys = "drag a control point: move it (in the plane facing you); drag elsewhere: rotate; "
                        "shift-drag: move; wheel: dolly; R: reset the points; Tab: next variant",
                .variants = {{"c2", "bonus 2: two curves kept C2 at their joint while any point is dragged"},
-                            {"frenet", "the Frenet frame and the curvature vector at the moving dot"}}});
+                            {"frenet", "the Frenet frame and the curvature vector at the moving dot"}},
+               .animates = true});

@@ -71,6 +71,8 @@ public:
     }
     void VariantChanged() override { Reset(); }
     void Resize(int width, int height) override { camera.Resize(width, height); }
+    // The default variant turns its cube with time; the spiral and curve variants hold still.
+    bool Animating() const override { return Variant() != "spiral" && Variant().rfind("curve", 0) != 0; }
     void Display(double time) override {
         glClearColor(background.x, background.y, background.z, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -200,7 +202,8 @@ ABINITIO_DEMO(TextDemo,
                .title = "Text: pixel positions, 3-D anchors, a spiral, and text along a Bézier curve",
                .keys = "drag: rotate (curve variants: drag a control point to move it); shift-drag: move; "
                        "wheel: dolly; R: reset; Tab: next variant",
-               .variants = {
-                   {"spiral", "sec 17.3: text warped onto a spiral (figure 17-2)"},
-                   {"curve", "exercise: text along a Bézier curve; no flip at the inflection"},
-                   {"curve-frenet", "bonus: the book's Frenet frame flips the text at the inflection"}}});
+               .variants = {{"spiral", "sec 17.3: text warped onto a spiral (figure 17-2)"},
+                            {"curve", "exercise: text along a Bézier curve; no flip at the inflection"},
+                            {"curve-frenet",
+                             "bonus: the book's Frenet frame flips the text at the inflection"}},
+               .animates = true});

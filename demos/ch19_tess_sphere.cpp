@@ -185,4 +185,5 @@ ABINITIO_DEMO(
              "map; W: wireframe; drag: rotate, shift-drag or right-drag: move; wheel: dolly; Tab: "
              "next variant",
      .variants = {{"texture", "the texture-mapped globe only: no displacement, no bump"},
-                  {"wireframe", "the tessellation's triangles (level 24) drawn over the globe"}}});
+                  {"wireframe", "the tessellation's triangles (level 24) drawn over the globe"}},
+     .animates = true});

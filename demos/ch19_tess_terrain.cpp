@@ -204,4 +204,5 @@ ABINITIO_DEMO(
      .keys = "- / =: tessellation level down / up (shift: halve / double); W: wireframe; B: bump "
              "map on/off; drag: rotate, shift-drag or right-drag: move; wheel: dolly; Tab: next variant",
      .variants = {{"flat", "no displacement (heightScale 0): the flat quad, bump and texture mapped"},
-                  {"wireframe", "the tessellation's triangles (level 16) drawn over the terrain"}}});
+                  {"wireframe", "the tessellation's triangles (level 16) drawn over the terrain"}},
+     .animates = true});

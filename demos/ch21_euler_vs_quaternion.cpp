@@ -50,6 +50,8 @@ public:
         return true;
     }
     void Resize(int width, int height) override { persp = Perspective(30, float(width) / height, .1f, 100); }
+    // Space pauses the interpolation: the picture then holds still.
+    bool Animating() const override { return !paused; }
     void Display(double time) override {
         if (!paused) t = float(.5 - .5 * std::cos(Pi * time / 2));
         glClearColor(background.x, background.y, background.z, 1);
@@ -120,4 +122,5 @@ ABINITIO_DEMO(EulerVsQuaternionDemo,
                .chapter = 21,
                .section = "21.4",
                .title = "Euler-angle vs quaternion interpolation: the wobble vs the planar sweep",
-               .keys = "Space: pause; P: step the parameter while paused"});
+               .keys = "Space: pause; P: step the parameter while paused",
+               .animates = true});

@@ -93,4 +93,5 @@ ABINITIO_DEMO(AnimateDemo, {.id = "animate",
                             .section = "22.5",
                             .title = "Animation principles: squash and stretch, arcs, slow in and slow out",
                             .keys = "Tab: rigid variant",
-                            .variants = {{"rigid", "no squash or stretch, constant-speed timing"}}});
+                            .variants = {{"rigid", "no squash or stretch, constant-speed timing"}},
+                            .animates = true});

@@ -47,6 +47,8 @@ public:
         return true;
     }
     void Resize(int width, int height) override { persp = Perspective(30, float(width) / height, .1f, 100); }
+    // Only the wave variant swings its joints with time.
+    bool Animating() const override { return Variant() == "wave"; }
     void Display(double time) override {
         vec3 a = angles;
         float turn = baseTurn;
@@ -108,4 +110,5 @@ ABINITIO_DEMO(ArticulationDemo,
                .section = "22.2",
                .title = "Articulation: a lamp as a hierarchy of meshes; a parent joint carries its children",
                .keys = "Q/A shoulder, W/S elbow, E/D wrist, Z/X base; R: reset",
-               .variants = {{"wave", "the joints swing with time"}}});
+               .variants = {{"wave", "the joints swing with time"}},
+               .animates = true});

@@ -55,6 +55,8 @@ public:
         return true;
     }
     void Resize(int width, int height) override { persp = Perspective(30, float(width) / height, .1f, 100); }
+    // Space pauses the playback: the picture then holds still.
+    bool Animating() const override { return !paused; }
     void Display(double time) override {
         if (!paused) t = float(std::fmod(time, double(kKeys)));
         glClearColor(background.x, background.y, background.z, 1);
@@ -114,4 +116,5 @@ ABINITIO_DEMO(KeyframesDemo,
                .section = "22.6",
                .title = "Key frames: Frame {position, scale, orientation} interpolated (slerp + position)",
                .keys = "Space: pause; Tab: spline variant",
-               .variants = {{"spline", "Catmull-Rom position through the keys (higher order)"}}});
+               .variants = {{"spline", "Catmull-Rom position through the keys (higher order)"}},
+               .animates = true});

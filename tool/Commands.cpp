@@ -100,7 +100,7 @@ int List(const Args &args) {
 }
 
 int Run(const Args &args) {
-    Options o(args, {"--variant", "--size", "--frames", "--time", "--screenshot", "--events"});
+    Options o(args, {"--variant", "--size", "--frames", "--seconds", "--time", "--screenshot", "--events"});
     if (!o.error.empty()) return UsageError("run", o.error);
     if (o.help) {
         std::puts(
@@ -111,7 +111,10 @@ int Run(const Args &args) {
             "quits.\n"
             "  --frames N stops after N frames, --screenshot saves the last one, --time pins the clock,\n"
             "  --events plays a script (as for render; app keys such as PageDown work too), one event a "
-            "frame.");
+            "frame.\n"
+            "  --seconds T stops after T seconds of the interactive loop (--screenshot saves the last "
+            "frame)\n"
+            "  and prints 'frames: N in T s'.");
         return 0;
     }
     WindowOptions w;
@@ -124,6 +127,8 @@ int Run(const Args &args) {
     if (o.Has("--frames") && w.frames <= 0) return UsageError("run", "--frames needs a positive count");
     if (o.Has("--time") && !ParseTime(o.Get("--time"), w.fixedTime))
         return UsageError("run", "bad time '" + o.Get("--time") + "'");
+    if (o.Has("--seconds") && !(ParseTime(o.Get("--seconds"), w.seconds) && w.seconds > 0))
+        return UsageError("run", "bad --seconds '" + o.Get("--seconds") + "', expected seconds > 0");
     w.screenshot = o.Get("--screenshot");
     std::string error;
     if (o.Has("--events") && !LoadEvents(o.Get("--events"), w.events, &error))

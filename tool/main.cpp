@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "Bench.h"
 #include "Commands.h"
 
 namespace {
@@ -21,6 +22,7 @@ const char *usage =
     "  gallery [--out DIR]          render every demo and variant into DIR/index.html\n"
     "  view FILE [--out FILE.png]   a mesh (OBJ or STL) in a window, or rendered to a PNG\n"
     "  info                         OpenGL vendor, renderer, versions, profile and limits\n"
+    "  bench [ID...] [--json]       frame times of demos rendered headless (--size WxH --frames N)\n"
     "\n"
     "'abinitio COMMAND --help' describes each command.\n";
 
@@ -40,6 +42,7 @@ int main(int argc, char **argv) {
     if (command == "gallery") return abinitio::tool::Gallery(args);
     if (command == "info") return abinitio::tool::Info(args);
     if (command == "view") return abinitio::tool::View(args);
+    if (command == "bench") return abinitio::tool::Bench(args);
     std::fprintf(stderr, "abinitio: unknown command '%s'\n\n%s", command.c_str(), usage);
     return 2;
 }

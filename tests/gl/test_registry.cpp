@@ -62,6 +62,25 @@ TEST_P(EveryDemo, RendersWithoutGLErrors) {
     EXPECT_TRUE(varies || uniformByDesign) << "the picture is a single colour";
 }
 
+// A demo says it animates exactly when its picture changes with time, so that a window showing a
+// still one may sleep and an animated one is never left frozen.
+TEST_P(EveryDemo, AnimatesExactlyWhenItsPictureChangesWithTime) {
+    const DemoCase &c = GetParam();
+    SKIP_UNLESS_DEMO_CAN_RUN(c.id);
+    Image early = Render(c.id, c.variant, 96, 96, 1), late = Render(c.id, c.variant, 96, 96, 2.3);
+    ASSERT_FALSE(early.Empty());
+    ASSERT_FALSE(late.Empty());
+    bool changes = CompareImages(early, late, 0).failingFraction > 0;
+    const DemoInfo &info = *FindDemo(c.id);
+    std::string error;
+    ASSERT_TRUE(MakeHeadlessContextCurrent(info.profile, &error)) << error;
+    DemoRunner runner;
+    ASSERT_TRUE(runner.Start(info, c.variant, 96, 96, &error)) << error;
+    EXPECT_EQ(runner.Animating(), changes) << c.id << ":" << c.variant
+                                           << (changes ? " changes with time but does not say it animates"
+                                                       : " says it animates but its picture holds still");
+}
+
 // Set ABINITIO_UPDATE_GOLDEN=1 to rewrite the golden images deliberately (then look at each one).
 TEST_P(EveryDemo, MatchesGoldenImage) {
     const DemoCase &c = GetParam();

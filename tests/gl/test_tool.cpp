@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <regex>
 
 #include "Harness.h"
 
@@ -15,9 +16,11 @@ struct Result {
     std::string output;  // stdout and stderr together
 };
 
-// Runs the tool with arguments through the shell, with optional environment assignments first.
-Result Tool(const std::string &args, const std::string &environment = "") {
-    std::string command = environment + std::string(ABINITIO_TOOL) + " " + args + " 2>&1";
+// Runs the tool with arguments through the shell, with optional environment assignments first;
+// stderr goes with stdout unless withStderr is false (then it is discarded).
+Result Tool(const std::string &args, const std::string &environment = "", bool withStderr = true) {
+    std::string command =
+        environment + std::string(ABINITIO_TOOL) + " " + args + (withStderr ? " 2>&1" : " 2>/dev/null");
     Result r{-1, ""};
     FILE *pipe = popen(command.c_str(), "r");
     if (!pipe) return r;
@@ -39,8 +42,8 @@ TEST(Tool, ListsDemosInBookOrder) {
 }
 
 TEST(Tool, HelpEverywhere) {
-    for (const char *command :
-         {"--help", "list --help", "run --help", "render --help", "gallery --help", "info --help"}) {
+    for (const char *command : {"--help", "list --help", "run --help", "render --help", "gallery --help",
+                                "info --help", "bench --help"}) {
         Result r = Tool(command);
         EXPECT_EQ(r.code, 0) << command;
         EXPECT_NE(r.output.find("usage"), std::string::npos) << command << ": " << r.output;
@@ -59,7 +62,12 @@ TEST(Tool, BadUseExitsTwoWithAReason) {
                  {"render chessboard", "--out"},
                  {"render chessboard --out x.png --events '1 jump'", "jump"},
                  {"render chessboard --bogus --out x.png", "unknown option --bogus"},
-                 {"run nosuch", "unknown demo"}};
+                 {"run nosuch", "unknown demo"},
+                 {"run chessboard --seconds 0", "bad --seconds"},
+                 {"bench nosuch", "unknown demo 'nosuch'"},
+                 {"bench chessboard --variant nope", "no variant 'nope'"},
+                 {"bench chessboard --frames 0", "--frames"},
+                 {"bench chessboard --size 3", "bad size"}};
     for (const Case &c : cases) {
         Result r = Tool(c.args);
         EXPECT_EQ(r.code, 2) << c.args << ": " << r.output;
@@ -142,6 +150,41 @@ TEST(Tool, GalleryWritesAPageWithEveryDemo) {
             EXPECT_NE(html.find(d.id + "-" + v.name + ".png"), std::string::npos);
     }
     EXPECT_NE(r.output.find("[1/"), std::string::npos) << "no progress shown";
+}
+
+// bench: a header, then one line per variant: name, median and p95 milliseconds, fps, renderer;
+// progress on stderr; 1 / median is the fps and the p95 is never below the median.
+TEST(Tool, BenchPrintsOneTimedLinePerVariant) {
+    Result r = Tool("bench chessboard --size 32x32 --frames 4", "", false);
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("median ms"), std::string::npos) << r.output;
+    std::regex row(R"(\n(chessboard(:\w+)?) +([0-9.]+) +([0-9.]+) +([0-9.]+)  (\S.*))");
+    int rows = 0;
+    for (std::sregex_iterator m(r.output.begin(), r.output.end(), row), end; m != end; ++m, ++rows) {
+        double median = std::stod((*m)[3]), p95 = std::stod((*m)[4]), fps = std::stod((*m)[5]);
+        EXPECT_GT(median, 0) << (*m)[0];
+        EXPECT_GE(p95, median) << (*m)[0];
+        EXPECT_NEAR(1000 / fps, median, 0.001) << (*m)[0];  // the median is printed to 3 decimals
+        EXPECT_FALSE((*m)[6].str().empty());
+    }
+    EXPECT_EQ(rows, 1 + int(FindDemo("chessboard")->variants.size())) << r.output;
+    EXPECT_NE(Tool("bench chessboard --size 32x32 --frames 2").output.find("[1/4] chessboard"),
+              std::string::npos)
+        << "no progress on stderr";
+}
+
+// bench --json: one object for scripts, with the size, frame count and a result per variant asked for.
+TEST(Tool, BenchJsonHasTheTimesOfTheVariantAskedFor) {
+    Result r = Tool("bench chessboard --variant checker --size 48x32 --frames 3 --json", "", false);
+    ASSERT_EQ(r.code, 0) << r.output;
+    ASSERT_FALSE(r.output.empty());
+    EXPECT_EQ(r.output.front(), '{') << "stdout must be the JSON alone: " << r.output;
+    std::regex object(
+        R"(^\{"width": 48, "height": 32, "frames": 3, "warmup": \d+, "results": \[\n  \{"id": "chessboard", "variant": "checker", "median_ms": ([0-9.]+), "p95_ms": ([0-9.]+), "fps": ([0-9.]+), "renderer": "[^"]+"\}\n\]\}\n$)");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(r.output, m, object)) << r.output;
+    EXPECT_GT(std::stod(m[1]), 0);
+    EXPECT_GE(std::stod(m[2]), std::stod(m[1]));
 }
 
 }  // namespace

@@ -29,6 +29,12 @@ public:
     virtual void Key(int key, int mods) {}
     // The variant changed while running (Variant() already holds the new one).
     virtual void VariantChanged() {}
+    // For a demo registered with animates = true: whether its picture changes with time just now
+    // (false while paused, or in a still variant), so that an idle window can stop redrawing.
+    virtual bool Animating() const { return true; }
+    // While the window waits on a still picture it calls this now and then (twice a second):
+    // true if the picture changed without an event (e.g. a watched shader file was saved).
+    virtual bool Refresh(double time) { return false; }
     // A short line for the title bar (e.g. a shader error); empty for none.
     virtual std::string Status() const { return status; }
 
@@ -71,6 +77,7 @@ struct DemoInfo {
     std::vector<Variant> variants;
     Profile profile = Profile::Core;
     bool machineDependent = false;  // shows the driver's own strings: no golden image
+    bool animates = false;          // the picture changes with time (else redrawn only on events)
     std::function<std::unique_ptr<Demo>()> create;
     bool HasVariant(const std::string &name) const;
 };

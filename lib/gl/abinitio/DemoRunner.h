@@ -31,6 +31,9 @@ public:
     // Steps to the next (+1) or previous (-1) variant, the default counting as one.
     void StepVariant(int direction);
 
+    // True when the demo's picture changes with time now, so a window must keep drawing.
+    bool Animating() const { return current && information->animates && current->Animating(); }
+
     Demo *demo() const { return current.get(); }
     const DemoInfo *info() const { return information; }
     // "id" or "id:variant", for titles and file names.

@@ -2,9 +2,12 @@
 
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <thread>
 #include <utility>
 
 #include "abinitio/Clock.h"
@@ -35,6 +38,7 @@ struct App {
     int swapInterval = 1;
     std::vector<DemoInfo> demos;  // what PageUp/PageDown step through: the registry, or one custom demo
     std::string failure;          // why the current demo could not start ("" when it runs)
+    bool redraw = true;           // something changed (an event, a resize, another demo): draw again
 };
 
 App *app = nullptr;
@@ -171,6 +175,7 @@ bool StartDemo(size_t index, const std::string &variant) {
         return false;
     }
     app->index = index;
+    app->redraw = true;
     int fw, fh;
     glfwGetFramebufferSize(app->window, &fw, &fh);
     std::string error;
@@ -247,27 +252,37 @@ void HandleKey(int key, int action, int mods) {
 }
 
 void OnKey(GLFWwindow *w, int key, int scancode, int action, int mods) {
+    app->redraw = true;
     if (action != GLFW_RELEASE) HandleKey(key, action, mods);
 }
 
 void OnMouseButton(GLFWwindow *w, int button, int action, int mods) {
+    app->redraw = true;
     Event e = MakeEvent(action == GLFW_PRESS ? EventType::Down : EventType::Up);
     e.button = button;
     e.mods = mods;
     app->runner.Dispatch(e);
 }
 
-void OnCursor(GLFWwindow *w, double, double) { app->runner.Dispatch(MakeEvent(EventType::Move)); }
+void OnCursor(GLFWwindow *w, double, double) {
+    app->redraw = true;
+    app->runner.Dispatch(MakeEvent(EventType::Move));
+}
 
 void OnScroll(GLFWwindow *w, double, double dy) {
+    app->redraw = true;
     Event e = MakeEvent(EventType::Wheel);
     e.spin = float(dy);
     app->runner.Dispatch(e);
 }
 
 void OnFramebufferSize(GLFWwindow *w, int width, int height) {
+    app->redraw = true;
     if (w == app->window) app->runner.Resize(width, height);
 }
+
+// The window system lost the window's picture (uncovered, restored): draw it again.
+void OnRefresh(GLFWwindow *w) { app->redraw = true; }
 
 void InstallCallbacks(GLFWwindow *w) {
     glfwSetKeyCallback(w, OnKey);
@@ -275,7 +290,34 @@ void InstallCallbacks(GLFWwindow *w) {
     glfwSetCursorPosCallback(w, OnCursor);
     glfwSetScrollCallback(w, OnScroll);
     glfwSetFramebufferSizeCallback(w, OnFramebufferSize);
+    glfwSetWindowRefreshCallback(w, OnRefresh);
 }
+
+// The display's refresh rate, the most frames per second worth drawing (60 if it does not say).
+double DisplayRate() {
+    GLFWmonitor *monitor = glfwGetPrimaryMonitor();
+    const GLFWvidmode *mode = monitor ? glfwGetVideoMode(monitor) : nullptr;
+    return mode && mode->refreshRate >= 20 && mode->refreshRate <= 500 ? mode->refreshRate : 60;
+}
+
+// Holds an animated demo to the display's rate where nothing else does (no vsync, as under Xvfb):
+// each frame waits until one period after the last; with vsync the swap has already waited.
+class FrameLimiter {
+public:
+    explicit FrameLimiter(double rate)
+        : period(std::chrono::duration_cast<Steady::duration>(std::chrono::duration<double>(1 / rate))) {}
+    void Wait() {
+        next += period;
+        Steady::time_point now = Steady::now();
+        if (next < now) next = now;  // a late frame does not bank time for a burst of quick ones
+        std::this_thread::sleep_until(next);
+    }
+
+private:
+    using Steady = std::chrono::steady_clock;
+    Steady::duration period;
+    Steady::time_point next = Steady::now();
+};
 
 }  // namespace
 
@@ -321,18 +363,33 @@ int RunWindow(const WindowOptions &options) {
     } else if (!StartDemo(start, options.variant)) {
         code = 1;
     }
+    // Scripted runs (--frames) draw every frame as fast as they can; otherwise a still picture is drawn
+    // only when something changed, and an animated one at most at the display's rate.
+    bool scripted = options.frames > 0;
+    FrameLimiter limiter(DisplayRate());
+    auto begin = std::chrono::steady_clock::now();
+    auto elapsed = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    };
+    int drawn = 0;
     size_t nextEvent = 0;
     for (int frame = 1; code == 0 && !glfwWindowShouldClose(state.window); frame++) {
         int fw, fh;
         glfwGetFramebufferSize(state.window, &fw, &fh);
-        if (nextEvent < options.events.size() && options.events[nextEvent].time <= state.clock.Now()) {
+        bool eventsLeft = nextEvent < options.events.size();
+        if (eventsLeft && options.events[nextEvent].time <= state.clock.Now()) {
             const Event &e = options.events[nextEvent++];  // one a frame, so each sees the last one's effect
             if (e.type == EventType::Key)
                 HandleKey(e.key, GLFW_PRESS, e.mods);
             else
                 state.runner.Dispatch(e);
+            state.redraw = true;
         }
-        if (fw > 0 && fh > 0) {  // minimised windows have a zero framebuffer: skip drawing
+        bool animating = state.runner.Animating() && !state.clock.IsFixed();
+        bool timeUp = options.seconds > 0 && elapsed() >= options.seconds;
+        if (fw > 0 && fh > 0 && (scripted || animating || state.redraw || timeUp)) {
+            // (minimised windows have a zero framebuffer: no drawing)
+            state.redraw = false;
             state.runner.Resize(fw, fh);
             if (!state.runner.demo()) {  // the demo could not start: an empty window says so
                 glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -341,10 +398,14 @@ int RunWindow(const WindowOptions &options) {
             }
             state.runner.Display(state.clock.Now());
             if (state.profile == Profile::Core) DrawOverlay(fw, fh);
-            bool last = options.frames > 0 && frame >= options.frames;
+            drawn++;
+            bool last = (scripted && frame >= options.frames) || timeUp;
             if (last && !options.screenshot.empty()) Screenshot(options.screenshot);
             glfwSwapBuffers(state.window);
             if (last) break;
+            if (animating && !scripted) limiter.Wait();
+        } else if (timeUp) {
+            break;
         }
         std::string title = state.failure.empty()
                                 ? "abinitio — " + state.runner.Name() + " — " +
@@ -353,11 +414,24 @@ int RunWindow(const WindowOptions &options) {
         if (state.runner.demo() && !state.runner.demo()->Status().empty())
             title += " — " + state.runner.demo()->Status();
         if (title != state.lastTitle) glfwSetWindowTitle(state.window, (state.lastTitle = title).c_str());
-        glfwPollEvents();
+        if (scripted || animating || eventsLeft) {
+            glfwPollEvents();
+        } else {
+            // A still picture: sleep until input, a resize or an exposure wakes the window, looking
+            // twice a second whether the demo has changed by itself (a reloaded shader file).
+            double wait = 0.5;
+            if (options.seconds > 0) wait = std::min(wait, options.seconds - elapsed());
+            if (wait > 0)
+                glfwWaitEventsTimeout(wait);
+            else
+                glfwPollEvents();
+            if (state.runner.demo() && state.runner.demo()->Refresh(state.clock.Now())) state.redraw = true;
+        }
         // Switch demos here, outside GLFW's callbacks, which must not show, hide or destroy windows.
         // A demo that cannot start here (its message is printed) leaves an empty window; keep going.
         if (state.pending >= 0) StartDemo(size_t(std::exchange(state.pending, -1)), "");
     }
+    if (options.seconds > 0) std::printf("frames: %d in %.2f s\n", drawn, elapsed());
     state.runner.Stop();
     for (GLFWwindow *w : state.windows) CloseWindow(w);
     glfwTerminate();

@@ -15,7 +15,9 @@ struct WindowOptions {
     int width = 800, height = 800;  // window size in screen coordinates
     int frames = 0;                 // stop after this many frames (0: run until closed)
     double fixedTime = -1;          // pin the demo clock (>= 0), e.g. to compare with a headless render
-    std::string screenshot;         // with frames: write the last frame to this PNG
+    double seconds = 0;             // stop after this many seconds (0: run until closed), printing
+                                    // "frames: N in T s"; the window loop is the interactive one
+    std::string screenshot;         // with frames or seconds: write the last frame to this PNG
     std::vector<Event> events;
     const DemoInfo *info = nullptr;  // run this one demo (outside the registry) instead of the registry's
                                      // scripted input, one due event before each frame (app keys work too)
