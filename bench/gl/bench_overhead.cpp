@@ -278,23 +278,39 @@ void Overhead(benchmark::State &state, const char *id, BareScene &&bare) {
             MakeHeadlessContextCurrent(info->profile, &error);
             TimeFrame([&] { runner.Display(0); });
         }
-        for (auto _ : state) {
+        auto timeBare = [&] {
             context.MakeCurrent();
-            double b = TimeFrame([&] { bare.Frame(); });
+            return TimeFrame([&] { bare.Frame(); });
+        };
+        auto timeFramework = [&] {
             MakeHeadlessContextCurrent(info->profile, &error);
-            double f = TimeFrame([&] { runner.Display(0); });
+            return TimeFrame([&] { runner.Display(0); });
+        };
+        bool bareFirst = true;  // the order alternates, so neither side always follows the other
+        for (auto _ : state) {
+            double b = 0, f = 0;
+            if (bareFirst)
+                b = timeBare(), f = timeFramework();
+            else
+                f = timeFramework(), b = timeBare();
+            bareFirst = !bareFirst;
             bareTimes.push_back(b), frameworkTimes.push_back(f);
             state.SetIterationTime(b + f);
         }
+        MakeHeadlessContextCurrent(info->profile, &error);
         SetDefaultFramebuffer(0);
     }
     context.MakeCurrent();
     bare.Release();
     MakeHeadlessContextCurrent(info->profile, &error);
+    // The overhead from the pairs' differences: frames drawn moments apart share the machine's load,
+    // which on a shared machine moves either side's own times far more than 5%.
+    std::vector<double> differences(bareTimes.size());
+    for (size_t i = 0; i < bareTimes.size(); i++) differences[i] = frameworkTimes[i] - bareTimes[i];
     double b = Median(bareTimes), f = Median(frameworkTimes);
     state.counters["bare_ms"] = 1e3 * b;
     state.counters["framework_ms"] = 1e3 * f;
-    state.counters["overhead_%"] = b > 0 ? 100 * (f - b) / b : 0;
+    state.counters["overhead_%"] = b > 0 ? 100 * Median(differences) / b : 0;
 }
 
 void OverheadChessboard(benchmark::State &state) { Overhead(state, "chessboard", BareChessboard()); }
