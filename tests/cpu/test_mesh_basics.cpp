@@ -113,6 +113,25 @@ TEST(MeshBasics, CubeCornerNormalIsTheDiagonal) {
     ExpectNear(normals[0], vec3(1, 0, 0));  // a point on one face only keeps that face's normal
 }
 
+// Coordinates near the float limit overflow a float range (3e38 - -3e38) or centre (3e38 + 3.2e38):
+// the result must still fill [-1, 1], not collapse to zero (a blank picture) or NaN.
+TEST(MeshBasics, SetUnitSizeNearTheFloatLimit) {
+    std::vector<vec3> spread = {vec3(-3e38f, 0, 0), vec3(3e38f, 1e38f, 0)};
+    SetUnitSize(spread);
+    EXPECT_NEAR(spread[0].x, -1, 1e-5f);
+    EXPECT_NEAR(spread[1].x, 1, 1e-5f);
+    EXPECT_NEAR(spread[1].y - spread[0].y, 1 / 3.f, 1e-5f);
+    std::vector<vec3> far = {vec3(3e38f, 0, 0), vec3(3.2e38f, 2e37f, 0)};
+    SetUnitSize(far);
+    EXPECT_NEAR(far[0].x, -1, 1e-5f);
+    EXPECT_NEAR(far[1].x, 1, 1e-5f);
+    EXPECT_NEAR(far[1].y, 1, 1e-5f);
+    std::vector<vec2> flat = {vec2(-3e38f, 0), vec2(3e38f, 0)};
+    SetUnitSize(flat);
+    EXPECT_NEAR(flat[0].x, -1, 1e-5f);
+    EXPECT_NEAR(flat[1].x, 1, 1e-5f);
+}
+
 TEST(MeshBasics, SetUnitSizeCentresAndScalesUniformly) {
     std::vector<vec3> points = {vec3(10, 20, 5), vec3(14, 21, 6), vec3(12, 28, 5.5f)};
     SetUnitSize(points, 2);

@@ -83,6 +83,9 @@ TEST(SceneFile, MalformedLinesGiveFileAndLineAndLeaveTheOutputUntouched) {
         {"abinitio-scene 1\n\"a.obj\" - 1 2 1 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n", 2, "0..1"},
         {"abinitio-scene 1\n\"a.obj - 1 1 1 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n", 2, "unterminated"},
         {"abinitio-scene 1\n\"\" - 1 1 1 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n", 2, "empty mesh path"},
+        {"abinitio-scene 1\n\"a\x01.obj\" - 1 1 1 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n", 2, "control character"},
+        {"abinitio-scene 1\n\"a.obj\" \"t\tx.png\" 1 1 1 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n", 2,
+         "control character (code 9)"},
     };
     for (const Case &c : cases) {
         std::vector<SceneEntry> out = Sample();
@@ -100,6 +103,35 @@ TEST(SceneFile, MalformedLinesGiveFileAndLineAndLeaveTheOutputUntouched) {
     EXPECT_FALSE(SceneFile::Read("/nonexistent/folder/x.scene", &out, &error));
     EXPECT_NE(error.find("/nonexistent/folder/x.scene"), std::string::npos) << error;
     EXPECT_EQ(out.size(), 2u);
+}
+
+// A path holding a newline would be written and then could not be read back: Write refuses it.
+TEST(SceneFile, WriteRefusesPathsItCouldNotReadBack) {
+    std::string path = testing::TempDir() + "abinitio_control.scene", error;
+    std::remove(path.c_str());
+    std::vector<SceneEntry> entries = Sample();
+    entries[1].mesh = "two\nlines.obj";
+    EXPECT_FALSE(SceneFile::Write(path, entries, &error));
+    EXPECT_NE(error.find(path), std::string::npos) << error;
+    EXPECT_NE(error.find("control character"), std::string::npos) << error;
+    EXPECT_FALSE(std::ifstream(path)) << "nothing may be written";
+}
+
+// Saving through a symbolic link writes the link's target and keeps the link.
+TEST(SceneFile, WriteThroughASymlinkWritesItsTarget) {
+    std::string dir = testing::TempDir(), error;
+    std::string real = dir + "abinitio_real.scene", link = dir + "abinitio_link.scene";
+    std::remove(real.c_str());
+    std::remove(link.c_str());
+    ASSERT_TRUE(SceneFile::Write(real, {Sample()[0]}, &error)) << error;
+    ASSERT_EQ(symlink(real.c_str(), link.c_str()), 0);
+    ASSERT_TRUE(SceneFile::Write(link, Sample(), &error)) << error;
+    EXPECT_TRUE(std::filesystem::is_symlink(link)) << "the link was replaced by a regular file";
+    std::vector<SceneEntry> back;
+    ASSERT_TRUE(SceneFile::Read(real, &back, &error)) << error;
+    EXPECT_EQ(back.size(), 2u) << "the target was not written";
+    std::remove(link.c_str());
+    std::remove(real.c_str());
 }
 
 TEST(SceneFile, FailedWriteLeavesTheExistingFileIntact) {

@@ -1,6 +1,10 @@
 // GLXtras against a real context: error reports name the stage, line and source line; failed
 // links return 0; uniforms reach GLSL as the same matrix; misspelt names are reported once.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
 
 #include "Harness.h"
 #include "abinitio/GLObjects.h"
@@ -54,6 +58,17 @@ TEST_F(ShaderErrors, MissingShaderFileIsNamed) {
     EXPECT_EQ(CompileShaderViaFile("/nonexistent/shader.glsl", GL_FRAGMENT_SHADER), 0u);
     ASSERT_EQ(messages.size(), 1u);
     EXPECT_NE(messages[0].find("/nonexistent/shader.glsl"), std::string::npos) << messages[0];
+}
+
+// A FIFO given as a shader file is refused at once (std::ifstream would wait for a writer forever).
+TEST_F(ShaderErrors, FifoShaderFileIsRefusedWithoutBlocking) {
+    std::string fifo = testing::TempDir() + "abinitio_shader_fifo_" + std::to_string(getpid());
+    std::remove(fifo.c_str());
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    EXPECT_EQ(CompileShaderViaFile(fifo.c_str(), GL_FRAGMENT_SHADER), 0u);
+    std::remove(fifo.c_str());
+    ASSERT_EQ(messages.size(), 1u);
+    EXPECT_NE(messages[0].find(fifo + ": is a FIFO"), std::string::npos) << messages[0];
 }
 
 TEST_F(ShaderErrors, FiveStageFormAcceptsNullStages) {

@@ -68,6 +68,36 @@ TEST(Tool, BadUseExitsTwoWithAReason) {
     EXPECT_EQ(Tool("").code, 2);
 }
 
+// Options that used to be accepted and then failed late, took gigabytes, or meant something else.
+TEST(Tool, ImpossibleOptionsAreRefusedUpFront) {
+    std::string folder = OutputDir();
+    struct Case {
+        std::string args, says;
+    } cases[] = {{"render chessboard --size 16384x16384 --out x.png", "at most 8192"},
+                 {"render chessboard --size 8193x10 --out x.png", "at most 8192"},
+                 {"view any.obj --size 10x9000 --out x.png", "at most 8192"},
+                 {"render chessboard --samples abc --out x.png", "bad --samples 'abc'"},
+                 {"render chessboard --samples 4x --out x.png", "bad --samples '4x'"},
+                 {"render chessboard --samples -1 --out x.png", "bad --samples '-1'"},
+                 {"render chessboard --events " + folder + " --out x.png", "is a folder"},
+                 {"render chessboard --events /dev/zero --out x.png", "not a regular file"}};
+    for (const Case &c : cases) {
+        Result r = Tool(c.args);
+        EXPECT_EQ(r.code, 2) << c.args << ": " << r.output;
+        EXPECT_NE(r.output.find(c.says), std::string::npos) << c.args << ": " << r.output;
+    }
+}
+
+// A gallery --out that names a file fails before rendering a single demo.
+TEST(Tool, GalleryIntoAFileFailsBeforeRendering) {
+    std::string file = OutputDir() + "/gallery-is-a-file";
+    { std::ofstream(file) << "x"; }
+    Result r = Tool("gallery --size 8x8 --out " + file);
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_NE(r.output.find(file + " is not a folder"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("[1/"), std::string::npos) << "rendered before checking: " << r.output;
+}
+
 TEST(Tool, UnwritableOutputExitsOneNamingThePath) {
     Result r = Tool("render clear --size 16x16 --out /nonexistent-dir/x.png");
     EXPECT_EQ(r.code, 1);
@@ -108,6 +138,20 @@ TEST(Tool, ViewRendersAMeshFile) {
     // The grey mesh covers the middle; the corner is the background.
     Rgb centre = Pixel(image, 48, 40), corner = Pixel(image, 1, 1);
     EXPECT_GT(Distance(centre, corner), 60) << "no mesh in the middle of the picture";
+}
+
+// A mesh without uvs cannot show a texture: view still renders it, and says why it is plain.
+TEST(Tool, ViewWarnsWhenTheMeshHasNoUvsForTheTexture) {
+    std::string stl = OutputDir() + "/no-uvs.stl", out = OutputDir() + "/tool-view-stl.png",
+                texture = std::string(ABINITIO_SOURCE_DIR) + "/assets/meshes/spot/spot_texture.png";
+    {
+        std::ofstream(stl) << "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+                              "vertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
+    }
+    Result r = Tool("view " + stl + " --texture " + texture + " --size 32x32 --out " + out);
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("warning: " + stl + " has no texture coordinates"), std::string::npos)
+        << r.output;
 }
 
 TEST(Tool, ViewNamesABadOrMissingMeshFile) {

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "abinitio/FileCheck.h"
+
 namespace abinitio {
 
 namespace {
@@ -223,7 +225,9 @@ void CoonsPatch::Tessellate(int res, std::vector<vec3> &points, std::vector<vec3
 // ---------------------------------------------------------------- .bpt files
 
 bool ReadBezierPatches(const std::string &file, std::vector<BezierPatch> &patches, std::string *error) {
-    std::ifstream in(file);
+    std::string text;
+    if (!ReadTextFile(file, text, error)) return false;
+    std::istringstream in(text);
     int lineNumber = 0;
     std::string line;
     // The next line that is not blank, or false at the end of the file.
@@ -238,10 +242,6 @@ bool ReadBezierPatches(const std::string &file, std::vector<BezierPatch> &patche
         if (error) *error = file + ":" + std::to_string(lineNumber) + ": " + why;
         return false;
     };
-    if (!in) {
-        if (error) *error = file + ": cannot open";
-        return false;
-    }
     if (!next()) return fail("empty file (expected the number of patches)");
     int count = 0;
     {
@@ -249,13 +249,20 @@ bool ReadBezierPatches(const std::string &file, std::vector<BezierPatch> &patche
         std::string rest;
         if (!(ss >> count) || count < 1 || (ss >> rest)) return fail("expected a positive number of patches");
     }
-    std::vector<BezierPatch> read(count);
+    // The count sizes nothing beyond what the rest of the file could hold: each patch takes at least a
+    // "3 3" line and 16 "x y z" lines, kMinPatchBytes with their line ends. A larger count simply
+    // runs out of lines below, with a message.
+    constexpr uintmax_t kMinPatchBytes = 4 + 16 * 6;
+    uintmax_t rest = text.size() - std::min<uintmax_t>(text.size(), uintmax_t(in.tellg()));
+    std::vector<BezierPatch> read;
+    read.reserve(size_t(std::min<uintmax_t>(uintmax_t(count), rest / kMinPatchBytes + 1)));
     for (int n = 0; n < count; n++) {
         if (!next())
             return fail("file ends after " + std::to_string(n) + " of " + std::to_string(count) + " patches");
         std::istringstream ss(line);
         int du = 0, dv = 0;
         if (!(ss >> du >> dv)) return fail("expected the degrees of patch " + std::to_string(n + 1));
+        BezierPatch &patch = read.emplace_back();
         if (du != 3 || dv != 3)
             return fail("patch " + std::to_string(n + 1) + " has degrees " + std::to_string(du) + " " +
                         std::to_string(dv) + "; only bicubic (3 3) patches are read");
@@ -268,7 +275,7 @@ bool ReadBezierPatches(const std::string &file, std::vector<BezierPatch> &patche
                 !std::isfinite(v.z))
                 return fail("expected a point \"x y z\" (point " + std::to_string(k + 1) + " of patch " +
                             std::to_string(n + 1) + ")");
-            read[n].p[k / 4][k % 4] = v;
+            patch.p[k / 4][k % 4] = v;
         }
     }
     patches.insert(patches.end(), read.begin(), read.end());

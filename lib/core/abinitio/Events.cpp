@@ -1,12 +1,15 @@
 #include "abinitio/Events.h"
 
 #include <GLFW/glfw3.h>  // key codes only; core does not link GLFW
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <map>
 #include <sstream>
+
+#include "abinitio/FileCheck.h"
 
 namespace abinitio {
 
@@ -91,6 +94,12 @@ bool ParseEvents(const std::string &text, std::vector<Event> &events, std::strin
                 if (error) *error = "line " + std::to_string(number) + ": " + why;
                 return false;
             }
+            if (events.size() >= kMaxEvents) {
+                if (error)
+                    *error = "line " + std::to_string(number) + ": more than " + std::to_string(kMaxEvents) +
+                             " events; split the script";
+                return false;
+            }
             events.push_back(e);
         }
     }
@@ -100,12 +109,16 @@ bool ParseEvents(const std::string &text, std::vector<Event> &events, std::strin
 }
 
 bool LoadEvents(const std::string &fileOrScript, std::vector<Event> &events, std::string *error) {
-    std::ifstream file(fileOrScript);
-    if (file) {
-        std::stringstream text;
-        text << file.rdbuf();
-        std::string why;
-        if (ParseEvents(text.str(), events, &why)) return true;
+    // Anything that exists by this name is the file meant, and must be a regular one of bounded size:
+    // a folder is not an empty script, and a FIFO or /dev/zero must not block or read without end.
+    struct stat st;
+    if (stat(fileOrScript.c_str(), &st) == 0) {
+        std::string text, why;
+        if (!ReadTextFile(fileOrScript, text, &why, kMaxEventsFileBytes)) {
+            if (error) *error = "events file " + why;
+            return false;
+        }
+        if (ParseEvents(text, events, &why)) return true;
         if (error) *error = fileOrScript + ": " + why;
         return false;
     }

@@ -83,6 +83,33 @@ void SetVertexNormals(const std::vector<vec3> &points, const std::vector<int3> &
     for (vec3 &v : normals) v = normalize(v);  // VecMat's normalize leaves a zero vector zero
 }
 
+namespace {
+
+// SetUnitSize for coordinates near the float limit (about 3.4e38), whose sum or difference overflows
+// float: the centre and scale are found in double. Kept apart so that ordinary meshes keep their
+// float results bit for bit. dim floats per point.
+template <class V>
+void UnitSizeInDouble(V *points, int dim, size_t count, const V &mn, const V &mx, float scale) {
+    double center[3], maxRange = 0;
+    for (int k = 0; k < dim; k++) {
+        center[k] = (double(mn[k]) + double(mx[k])) / 2;
+        maxRange = std::max(maxRange, double(mx[k]) - double(mn[k]));
+    }
+    double s = maxRange > 0 ? 2 * double(scale) / maxRange : 1;
+    for (size_t i = 0; i < count; i++)
+        for (int k = 0; k < dim; k++) points[i][k] = float((double(points[i][k]) - center[k]) * s);
+}
+
+// True if every coordinate is finite.
+template <class V>
+bool Finite(const V &v) {
+    for (int k = 0; k < int(sizeof(V) / sizeof(float)); k++)
+        if (!std::isfinite(v[k])) return false;
+    return true;
+}
+
+}  // namespace
+
 // Bounding box centred on the origin, largest extent scaled to 2*scale (3D).
 void SetUnitSize(std::vector<vec3> &points, float scale) {
     if (points.empty()) return;
@@ -94,6 +121,10 @@ void SetUnitSize(std::vector<vec3> &points, float scale) {
         }
     vec3 center = (mn + mx) * 0.5f, range = mx - mn;
     float maxRange = std::max(range.x, std::max(range.y, range.z));
+    if (!std::isfinite(maxRange) || !Finite(center)) {
+        UnitSizeInDouble(points.data(), 3, points.size(), mn, mx, scale);
+        return;
+    }
     // a single point (or all points equal) can only be centred
     float s = maxRange > 0 ? 2 * scale / maxRange : 1;
     for (vec3 &p : points) p = (p - center) * s;
@@ -110,6 +141,10 @@ void SetUnitSize(std::vector<vec2> &points, float scale) {
         }
     vec2 center = (mn + mx) * 0.5f, range = mx - mn;
     float maxRange = std::max(range.x, range.y);
+    if (!std::isfinite(maxRange) || !Finite(center)) {
+        UnitSizeInDouble(points.data(), 2, points.size(), mn, mx, scale);
+        return;
+    }
     float s = maxRange > 0 ? 2 * scale / maxRange : 1;
     for (vec2 &p : points) p = (p - center) * s;
 }

@@ -20,6 +20,7 @@
 #include <new>
 #include <string_view>
 
+#include "abinitio/FileCheck.h"
 #include "abinitio/MeshBasics.h"
 #include "abinitio/MeshTopology.h"
 
@@ -59,12 +60,14 @@ struct FileBytes {
 
 // Loads the whole of filename; false with a message for a missing, unreadable or non-regular file.
 bool ReadWholeFile(const std::string &filename, FileBytes &bytes, std::string *error) {
-    int fd = open(filename.c_str(), O_RDONLY | O_CLOEXEC);
+    // O_NONBLOCK: a FIFO with no writer would otherwise block open() forever; fstat then refuses it.
+    int fd = open(filename.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
     if (fd < 0) return Fail(error, filename, 0, std::string("cannot open: ") + std::strerror(errno));
-    struct stat st;
+    struct stat st {};
     if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
         close(fd);
-        return Fail(error, filename, 0, "not a regular file");
+        const char *why = NotRegularReason(st.st_mode);
+        return Fail(error, filename, 0, why ? why : "cannot read its type");
     }
     bytes.size = size_t(st.st_size);
     if (bytes.size >= (4u << 20)) {  // below a few MB, mapping costs more than it saves

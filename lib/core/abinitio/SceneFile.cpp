@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -14,6 +15,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "abinitio/FileCheck.h"
 
 namespace abinitio {
 
@@ -31,6 +34,18 @@ std::string Quote(const std::string &s) {
     return q + '"';
 }
 
+// True for the characters a path in a scene file may not hold: they could not be read back (a
+// newline ends the line) or would be invisible in it.
+bool ControlCharacter(char c) { return (unsigned char)c < 0x20 || c == 0x7f; }
+
+// The first path of entries holding a control character, or null if none does.
+const std::string *PathWithControlCharacter(const std::vector<SceneEntry> &entries) {
+    for (const SceneEntry &e : entries)
+        for (const std::string *path : {&e.mesh, &e.texture})
+            if (std::any_of(path->begin(), path->end(), ControlCharacter)) return path;
+    return nullptr;
+}
+
 // Splits a line into words: runs of non-blanks, or quoted strings (with \" and \\); false with *why on
 // an unterminated quote or a control character inside one (a newline cannot be in a line anyway).
 bool Words(const std::string &line, std::vector<std::string> &words, std::vector<bool> &quoted,
@@ -45,6 +60,10 @@ bool Words(const std::string &line, std::vector<std::string> &words, std::vector
                 if (i >= n) return *why = "unterminated quoted path", false;
                 if (line[i] == '"') break;
                 if (line[i] == '\\' && i + 1 < n) i++;
+                if (ControlCharacter(line[i]))
+                    return *why = "control character (code " + std::to_string(int(line[i])) +
+                                  ") inside a quoted path",
+                           false;
                 w += line[i];
             }
             i++;
@@ -137,23 +156,27 @@ bool SceneFile::Parse(const std::string &text, const std::string &file, std::vec
 }
 
 bool SceneFile::Read(const std::string &path, std::vector<SceneEntry> *entries, std::string *error) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        if (error) *error = path + ": cannot open: " + std::strerror(errno);
-        return false;
-    }
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) {
-        if (error) *error = path + ": read error";
-        return false;
-    }
-    return Parse(text.str(), path, entries, error);
+    std::string text;
+    if (!ReadTextFile(path, text, error)) return false;
+    return Parse(text, path, entries, error);
 }
 
 bool SceneFile::Write(const std::string &path, const std::vector<SceneEntry> &entries, std::string *error) {
+    // Refused rather than written, since Read would refuse it: a scene that cannot be read back is lost.
+    if (const std::string *bad = PathWithControlCharacter(entries)) {
+        if (error) *error = path + ": cannot save the path \"" + *bad + "\": it holds a control character";
+        return false;
+    }
     std::string text = Format(entries);
-    std::filesystem::path target(path);
+    // Through a symbolic link the scene goes to the link's target: renaming over the link itself would
+    // replace it with a regular file and leave the target stale.
+    std::string real = path;
+    std::error_code ec;
+    if (std::filesystem::is_symlink(path, ec)) {
+        std::filesystem::path resolved = std::filesystem::weakly_canonical(path, ec);
+        if (!ec) real = resolved.string();
+    }
+    std::filesystem::path target(real);
     std::string dir = target.has_parent_path() ? target.parent_path().string() : ".";
     std::string temp = (std::filesystem::path(dir) / ("." + target.filename().string() + ".XXXXXX")).string();
     auto fail = [&](const std::string &what, int fd) {
@@ -173,7 +196,7 @@ bool SceneFile::Write(const std::string &path, const std::vector<SceneEntry> &en
     }
     // mkstemp makes the file private (0600): keep the permissions of the file replaced, else the usual ones.
     struct stat old;
-    fchmod(fd, stat(path.c_str(), &old) == 0 ? (old.st_mode & 07777) : 0644);
+    fchmod(fd, stat(real.c_str(), &old) == 0 ? (old.st_mode & 07777) : 0644);
     if (fsync(fd) != 0) return fail("cannot flush", fd);
     if (close(fd) != 0) {
         std::string why = std::strerror(errno);
@@ -181,7 +204,7 @@ bool SceneFile::Write(const std::string &path, const std::vector<SceneEntry> &en
         if (error) *error = path + ": cannot close: " + why;
         return false;
     }
-    if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    if (std::rename(temp.c_str(), real.c_str()) != 0) {
         std::string why = std::strerror(errno);
         unlink(temp.c_str());
         if (error) *error = path + ": cannot replace: " + why;

@@ -9,6 +9,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "abinitio/FileCheck.h"
+
 namespace abinitio {
 
 namespace {
@@ -97,15 +99,6 @@ GLuint Compile(const char *code, GLint type, const std::string &origin) {
     return 0;
 }
 
-bool ReadFile(const char *filename, std::string &text) {
-    std::ifstream in(filename, std::ios::binary);
-    if (!in) return false;
-    std::stringstream s;
-    s << in.rdbuf();
-    text = s.str();
-    return true;
-}
-
 }  // namespace
 
 void SetShaderErrorHandler(void (*handler)(const std::string &)) {
@@ -119,9 +112,10 @@ GLuint CompileShaderViaCode(const char **code, GLint type) {
 GLuint CompileShaderViaCode(const char *code, GLint type) { return Compile(code, type, ""); }
 
 GLuint CompileShaderViaFile(const char *filename, GLint type) {
-    std::string text;
-    if (!ReadFile(filename, text)) {
-        Report(std::string("cannot read ") + StageName(type) + " file " + filename);
+    // ReadTextFile refuses a folder or FIFO (which would block here) and says why.
+    std::string text, why;
+    if (!ReadTextFile(filename ? filename : "", text, &why)) {
+        Report(std::string("cannot read ") + StageName(type) + " file " + why);
         return 0;
     }
     return Compile(text.c_str(), type, std::string(" in ") + filename);

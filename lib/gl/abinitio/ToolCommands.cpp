@@ -50,6 +50,15 @@ bool ParseTime(const std::string &text, double &time) {
     return !text.empty() && *end == '\0' && time >= 0 && time < 1e7;
 }
 
+// Parses a whole decimal sample count of 0 to 64 (no GL allows more); false for "abc", "4x" or "-1".
+bool ParseSamples(const std::string &text, int &samples) {
+    char *end = nullptr;
+    long n = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || n < 0 || n > 64) return false;
+    samples = int(n);
+    return true;
+}
+
 // Escapes text for HTML.
 std::string Html(const std::string &s) {
     std::string out;
@@ -75,9 +84,21 @@ bool ParseSize(const std::string &text, int &width, int &height) {
     char x = 0, extra = 0;
     if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
         return false;
-    if (w <= 0 || h <= 0 || w > 16384 || h > 16384) return false;
+    if (w <= 0 || h <= 0 || w > kMaxSizeSide || h > kMaxSizeSide) return false;
     width = w, height = h;
     return true;
+}
+
+std::string SizeError(const std::string &text) {
+    int w = 0, h = 0;
+    char x = 0, extra = 0;
+    bool wellFormed =
+        std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) == 3 && (x == 'x' || x == 'X');
+    if (wellFormed && w > 0 && h > 0)
+        return "bad size '" + text + "': each side may be at most " + std::to_string(kMaxSizeSide) +
+               " pixels";
+    return "bad size '" + text + "', expected WxH such as 640x480 (each side 1 to " +
+           std::to_string(kMaxSizeSide) + ")";
 }
 
 int List(const Args &args) {
@@ -123,7 +144,7 @@ int Run(const Args &args) {
     w.variant = o.Get("--variant");
     if (!w.id.empty() && !ValidDemo("run", w.id, w.variant)) return 2;
     if (o.Has("--size") && !ParseSize(o.Get("--size"), w.width, w.height))
-        return UsageError("run", "bad size '" + o.Get("--size") + "', expected WxH such as 640x480");
+        return UsageError("run", SizeError(o.Get("--size")));
     if (o.Has("--frames")) w.frames = std::atoi(o.Get("--frames").c_str());
     if (o.Has("--frames") && w.frames <= 0) return UsageError("run", "--frames needs a positive count");
     if (o.Has("--time") && !ParseTime(o.Get("--time"), w.fixedTime))
@@ -148,7 +169,8 @@ int Render(const Args &args) {
         PrintHelp(
             "usage: abinitio render ID --out FILE.png [--size WxH] [--time T] [--variant V] [--events "
             "SCRIPT]\n"
-            "  renders demo ID headless at time T seconds (default 0) and size WxH (default 512x512).\n"
+            "  renders demo ID headless at time T seconds (default 0) and size WxH (default 512x512,\n"
+            "  at most 8192 a side).\n"
             "  SCRIPT is a file, or inline text with ';' between events, one event each:\n"
             "    TIME down X Y [left|right|middle] [shift] [ctrl] [alt]   TIME move X Y   TIME up X Y\n"
             "    TIME wheel SPIN [shift]   TIME key NAME [shift]      (X, Y: pixels from the lower left)\n"
@@ -163,10 +185,12 @@ int Render(const Args &args) {
     if (!ValidDemo("render", r.id, r.variant)) return 2;
     if (!o.Has("--out")) return UsageError("render", "needs --out FILE.png");
     if (o.Has("--size") && !ParseSize(o.Get("--size"), r.width, r.height))
-        return UsageError("render", "bad size '" + o.Get("--size") + "', expected WxH such as 640x480");
+        return UsageError("render", SizeError(o.Get("--size")));
     if (o.Has("--time") && !ParseTime(o.Get("--time"), r.time))
         return UsageError("render", "bad time '" + o.Get("--time") + "', expected seconds >= 0");
-    if (o.Has("--samples")) r.samples = std::atoi(o.Get("--samples").c_str());
+    if (o.Has("--samples") && !ParseSamples(o.Get("--samples"), r.samples))
+        return UsageError("render",
+                          "bad --samples '" + o.Get("--samples") + "', expected a count from 0 to 64");
     std::string error;
     if (o.Has("--events") && !LoadEvents(o.Get("--events"), r.events, &error))
         return UsageError("render", error);
@@ -197,10 +221,25 @@ int Gallery(const Args &args) {
     std::string dir = o.Get("--out", "gallery");
     int w = 256, h = 256;
     double time = 1;
-    if (o.Has("--size") && !ParseSize(o.Get("--size"), w, h)) return UsageError("gallery", "bad size");
+    if (o.Has("--size") && !ParseSize(o.Get("--size"), w, h))
+        return UsageError("gallery", SizeError(o.Get("--size")));
     if (o.Has("--time") && !ParseTime(o.Get("--time"), time)) return UsageError("gallery", "bad time");
     if (mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST) {
         std::fprintf(stderr, "abinitio gallery: cannot create %s: %s\n", dir.c_str(), std::strerror(errno));
+        return 1;
+    }
+    // The page is written once before any demo is rendered, so that an --out naming a file or an
+    // unwritable place fails in a moment rather than after every demo.
+    std::string page = dir + "/index.html";
+    struct stat st;
+    if (stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
+        std::fprintf(stderr, "abinitio gallery: --out %s is not a folder\n", dir.c_str());
+        return 1;
+    }
+    std::ofstream probe(page);
+    probe << "<!doctype html>\n<title>abinitio gallery (rendering)</title>\n";
+    if (!probe.flush()) {
+        std::fprintf(stderr, "abinitio gallery: cannot write %s: %s\n", page.c_str(), std::strerror(errno));
         return 1;
     }
     struct Entry {
@@ -241,7 +280,6 @@ int Gallery(const Args &args) {
                 "</b><br>" + Html(e.info->title) + "<br><small>chapter " + std::to_string(e.info->chapter) +
                 ", section " + Html(e.info->section) + "</small></figcaption></figure>\n";
     }
-    std::string page = dir + "/index.html";
     std::ofstream out(page);
     out << html;
     if (!out) {

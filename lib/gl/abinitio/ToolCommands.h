@@ -15,7 +15,14 @@ int Gallery(const Args &args);
 int Info(const Args &args);
 int View(const Args &args);
 
-// Parses "WxH" into positive width and height; false if malformed.
+// The largest side --size accepts: 8192 x 8192 with 4x multisampling already takes about 1.5 GB, and
+// larger sizes fail late ("framebuffer incomplete") or exhaust memory, so they are refused up front.
+constexpr int kMaxSizeSide = 8192;
+
+// Parses "WxH" into width and height of 1 to kMaxSizeSide; false if malformed or too large.
 bool ParseSize(const std::string &text, int &width, int &height);
+
+// The message for a --size value that ParseSize refused: what is wrong with text, in words.
+std::string SizeError(const std::string &text);
 
 }  // namespace abinitio::tool

@@ -30,6 +30,12 @@ public:
         std::string error;
         if (!mesh.Read(settings.mesh, &error)) return Fail(error);
         if (!settings.texture.empty() && !mesh.ReadTexture(settings.texture, &error)) return Fail(error);
+        // A texture needs uvs; an STL (or an OBJ without vt) would otherwise render plain without a word.
+        if (!settings.texture.empty() && mesh.uvs.empty())
+            std::fprintf(stderr,
+                         "abinitio view: warning: %s has no texture coordinates (uvs), so --texture %s is "
+                         "not shown\n",
+                         settings.mesh.c_str(), settings.texture.c_str());
         mesh.style.color = vec3(.75f, .78f, .85f);
         if (settings.faceted) mesh.style.faceted = true;  // STL files are faceted already
         size_t slash = settings.mesh.find_last_of('/');
@@ -93,8 +99,7 @@ int View(const Args &args) {
     info.create = [] { return std::unique_ptr<Demo>(new MeshViewer); };
     int width = 512, height = 512;
     if (o.Has("--size") && !ParseSize(o.Get("--size"), width, height)) {
-        std::fprintf(stderr, "abinitio view: bad size '%s', expected WxH such as 640x480\n",
-                     o.Get("--size").c_str());
+        std::fprintf(stderr, "abinitio view: %s\n", SizeError(o.Get("--size")).c_str());
         return 2;
     }
     if (!o.Has("--out")) {

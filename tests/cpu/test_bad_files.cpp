@@ -1,0 +1,222 @@
+// Every file reader given what is not a readable file of sane size: a FIFO (which must not block
+// open()), a folder, a device such as /dev/zero (which must not be read without end), and counts or
+// image headers that declare more than the file can hold (which must not allocate first).
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <future>
+#include <thread>
+
+#include "abinitio/BezierPatch.h"
+#include "abinitio/Events.h"
+#include "abinitio/FileCheck.h"
+#include "abinitio/Image.h"
+#include "abinitio/MeshIO.h"
+#include "abinitio/SceneFile.h"
+
+using namespace abinitio;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A fresh folder holding one FIFO (named pipe), removed at the end.
+struct BadPaths {
+    fs::path dir, fifo;
+    BadPaths() {
+        dir = fs::temp_directory_path() / ("abinitio_bad_files_" + std::to_string(getpid()) + "_" +
+                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+        fifo = dir / "pipe";
+        EXPECT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    }
+    ~BadPaths() {
+        std::error_code ec;
+        fs::remove_all(dir, ec);
+    }
+    // Writes bytes to name inside the folder and returns its full path.
+    std::string Write(const std::string &name, const std::string &bytes) const {
+        std::string path = (dir / name).string();
+        std::ofstream(path, std::ios::binary) << bytes;
+        return path;
+    }
+};
+
+// Runs read (which returns the reader's result and sets its message) with a deadline. A reader that
+// blocks or reads without end would hang the whole suite, so past the deadline this test program
+// stops with a failure message rather than wait.
+bool ReadWithin(const std::string &what, std::function<bool(std::string &)> read, std::string &error) {
+    auto done = std::make_shared<std::promise<bool>>();
+    auto message = std::make_shared<std::string>();
+    std::future<bool> result = done->get_future();
+    std::thread([=] { done->set_value(read(*message)); }).detach();
+    if (result.wait_for(std::chrono::seconds(10)) != std::future_status::ready) {
+        std::fprintf(stderr, "FAILED: reading %s did not return within 10 s (blocked or unbounded)\n",
+                     what.c_str());
+        std::_Exit(1);
+    }
+    bool ok = result.get();
+    error = *message;
+    return ok;
+}
+
+// Each reader, as one call on a path.
+struct Reader {
+    const char *name;
+    std::function<bool(const std::string &, std::string &)> read;
+};
+
+std::vector<Reader> Readers() {
+    return {
+        {"obj",
+         [](const std::string &p, std::string &e) {
+             MeshData mesh;
+             return ReadAsciiObj(p, mesh, &e);
+         }},
+        {"stl",
+         [](const std::string &p, std::string &e) {
+             std::vector<vec3> points, normals;
+             return ReadSTL(p, points, normals, &e);
+         }},
+        {"scene",
+         [](const std::string &p, std::string &e) {
+             std::vector<SceneEntry> entries;
+             return SceneFile::Read(p, &entries, &e);
+         }},
+        {"events",
+         [](const std::string &p, std::string &e) {
+             std::vector<Event> events;
+             return LoadEvents(p, events, &e);
+         }},
+        {"patches",
+         [](const std::string &p, std::string &e) {
+             std::vector<BezierPatch> patches;
+             return ReadBezierPatches(p, patches, &e);
+         }},
+        {"image",
+         [](const std::string &p, std::string &e) {
+             Image image;
+             return ReadImage(p, image, &e);
+         }},
+    };
+}
+
+TEST(BadFiles, FifoIsRefusedWithoutBlocking) {
+    BadPaths paths;
+    for (const Reader &r : Readers()) {
+        std::string error;
+        std::string path = paths.fifo.string();
+        EXPECT_FALSE(ReadWithin(
+            std::string(r.name) + " from a FIFO", [&](std::string &e) { return r.read(path, e); }, error))
+            << r.name;
+        EXPECT_NE(error.find(path), std::string::npos) << r.name << ": " << error;
+        EXPECT_NE(error.find("FIFO"), std::string::npos) << r.name << ": " << error;
+    }
+}
+
+TEST(BadFiles, FolderIsRefusedAsAFolder) {
+    BadPaths paths;
+    for (const Reader &r : Readers()) {
+        std::string error;
+        std::string path = paths.dir.string();
+        EXPECT_FALSE(ReadWithin(
+            std::string(r.name) + " from a folder", [&](std::string &e) { return r.read(path, e); }, error))
+            << r.name;
+        EXPECT_NE(error.find(path), std::string::npos) << r.name << ": " << error;
+        EXPECT_NE(error.find("folder"), std::string::npos) << r.name << ": " << error;
+    }
+}
+
+TEST(BadFiles, EndlessDeviceIsRefused) {
+    for (const Reader &r : Readers()) {
+        std::string error;
+        EXPECT_FALSE(ReadWithin(
+            std::string(r.name) + " from /dev/zero", [&](std::string &e) { return r.read("/dev/zero", e); },
+            error))
+            << r.name;
+        EXPECT_NE(error.find("/dev/zero"), std::string::npos) << r.name << ": " << error;
+        EXPECT_NE(error.find("not a regular file"), std::string::npos) << r.name << ": " << error;
+    }
+}
+
+TEST(BadFiles, PatchCountBeyondTheFileAllocatesNothing) {
+    // 2147483647 patches would ask for 412 GB (bad_alloc) if the count sized a vector first.
+    BadPaths paths;
+    std::string file = paths.Write("huge.bpt", "2147483647\n3 3\n0 0 0\n");
+    std::vector<BezierPatch> patches;
+    std::string error;
+    EXPECT_FALSE(ReadBezierPatches(file, patches, &error));
+    EXPECT_NE(error.find(file), std::string::npos) << error;
+    EXPECT_NE(error.find("ends within patch 1"), std::string::npos) << error;
+    file = paths.Write("huge2.bpt", "100000000\n");
+    EXPECT_FALSE(ReadBezierPatches(file, patches, &error));
+    EXPECT_NE(error.find("ends after 0 of 100000000 patches"), std::string::npos) << error;
+    EXPECT_TRUE(patches.empty());
+}
+
+// A PNG signature and IHDR chunk declaring width x height RGBA pixels, then a tiny IDAT and IEND
+// (stb does not check CRCs, so they are zero).
+std::string PngHeader(uint32_t width, uint32_t height) {
+    auto be32 = [](uint32_t v) { return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; };
+    std::string png = "\x89PNG\r\n\x1a\n";
+    png += be32(13) + "IHDR" + be32(width) + be32(height) + std::string{8, 6, 0, 0, 0} + be32(0);
+    png += be32(2) + "IDAT" + std::string{0x78, 0x01} + be32(0);
+    png += be32(0) + "IEND" + be32(0);
+    return png;
+}
+
+TEST(BadFiles, ImageHeaderBeyondThePixelLimitIsRefusedBeforeDecoding) {
+    BadPaths paths;
+    Image image;
+    std::string error;
+    // 12000 x 12000 passes stb's own 1 GB check; 20000 x 100 is wider than any texture may be.
+    for (auto [w, h] : {std::pair{12000u, 12000u}, std::pair{20000u, 100u}}) {
+        std::string file = paths.Write("big.png", PngHeader(w, h));
+        EXPECT_FALSE(ReadImage(file, image, &error));
+        EXPECT_NE(error.find(file), std::string::npos) << error;
+        EXPECT_NE(error.find(std::to_string(w) + " x " + std::to_string(h)), std::string::npos) << error;
+        EXPECT_NE(error.find("limit"), std::string::npos) << error;
+    }
+}
+
+TEST(BadFiles, ImageFailuresSayInWordsWhatIsWrong) {
+    BadPaths paths;
+    Image image;
+    std::string error;
+    std::string file = paths.Write("text.png", "not a png at all");
+    EXPECT_FALSE(ReadImage(file, image, &error));
+    EXPECT_NE(error.find(file + ": it is not an image"), std::string::npos) << error;
+    file = paths.Write("empty.png", "");
+    EXPECT_FALSE(ReadImage(file, image, &error));
+    EXPECT_NE(error.find(file + ": the file is empty"), std::string::npos) << error;
+    file = paths.Write("truncated.png", PngHeader(4, 4));  // a small header whose data is not there
+    EXPECT_FALSE(ReadImage(file, image, &error));
+    EXPECT_NE(error.find(file + ": "), std::string::npos) << error;
+    EXPECT_NE(error.find("(stb: "), std::string::npos) << error;
+}
+
+TEST(BadFiles, EventsScriptBeyondTheLimitsIsRefused) {
+    BadPaths paths;
+    std::string many;
+    for (size_t i = 0; i <= kMaxEvents; i++) many += "0 key A\n";
+    std::string file = paths.Write("many.events", many);
+    std::vector<Event> events;
+    std::string error;
+    EXPECT_FALSE(LoadEvents(file, events, &error));
+    EXPECT_NE(error.find(file), std::string::npos) << error;
+    EXPECT_NE(error.find("more than " + std::to_string(kMaxEvents) + " events"), std::string::npos) << error;
+    std::string big(kMaxEventsFileBytes + 1, '#');
+    file = paths.Write("big.events", big);
+    EXPECT_FALSE(LoadEvents(file, events, &error));
+    EXPECT_NE(error.find(file), std::string::npos) << error;
+    EXPECT_NE(error.find("more than the"), std::string::npos) << error;
+}
+
+}  // namespace
