@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -132,6 +133,27 @@ TEST(SceneFile, WriteThroughASymlinkWritesItsTarget) {
     EXPECT_EQ(back.size(), 2u) << "the target was not written";
     std::remove(link.c_str());
     std::remove(real.c_str());
+}
+
+// A save killed mid-write leaves ".NAME.XXXXXX" beside NAME: the next save removes it, but not a
+// temporary that another save may be writing right now.
+TEST(SceneFile, WriteRemovesStaleTemporariesOfThatScene) {
+    namespace fs = std::filesystem;
+    fs::path dir = fs::path(testing::TempDir()) / ("abinitio_stale_" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::string scene = (dir / "x.scene").string(), stale = (dir / ".x.scene.Ab12Cd").string(),
+                fresh = (dir / ".x.scene.Ef34Gh").string(), other = (dir / ".y.scene.Ij56Kl").string();
+    for (const std::string &f : {stale, fresh, other}) std::ofstream(f) << "abinitio-scene 1\n";
+    auto hourAgo = fs::file_time_type::clock::now() - std::chrono::hours(1);
+    fs::last_write_time(stale, hourAgo);
+    fs::last_write_time(other, hourAgo);
+    std::string error;
+    ASSERT_TRUE(SceneFile::Write(scene, Sample(), &error)) << error;
+    EXPECT_FALSE(fs::exists(stale)) << "a stale temporary of x.scene was left";
+    EXPECT_TRUE(fs::exists(fresh)) << "a temporary another save may be writing was removed";
+    EXPECT_TRUE(fs::exists(other)) << "another scene's temporary was removed";
+    fs::remove_all(dir);
 }
 
 TEST(SceneFile, FailedWriteLeavesTheExistingFileIntact) {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -44,6 +45,23 @@ const std::string *PathWithControlCharacter(const std::vector<SceneEntry> &entri
         for (const std::string *path : {&e.mesh, &e.texture})
             if (std::any_of(path->begin(), path->end(), ControlCharacter)) return path;
     return nullptr;
+}
+
+// Removes the temporaries (".NAME.XXXXXX" beside NAME) that saves killed mid-write left behind. Only
+// those untouched for a minute go, so a save running now in another process keeps its own.
+void RemoveStaleTemporaries(const std::filesystem::path &target) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    std::string prefix = "." + target.filename().string() + ".";
+    auto now = fs::file_time_type::clock::now();
+    for (const fs::directory_entry &e : fs::directory_iterator(dir, ec)) {
+        std::string name = e.path().filename().string();
+        if (name.size() != prefix.size() + 6 || name.compare(0, prefix.size(), prefix) != 0) continue;
+        if (!e.is_regular_file(ec) || e.is_symlink(ec)) continue;
+        auto modified = e.last_write_time(ec);
+        if (!ec && now - modified > std::chrono::minutes(1)) fs::remove(e.path(), ec);
+    }
 }
 
 // Splits a line into words: runs of non-blanks, or quoted strings (with \" and \\); false with *why on
@@ -210,6 +228,7 @@ bool SceneFile::Write(const std::string &path, const std::vector<SceneEntry> &en
         if (error) *error = path + ": cannot replace: " + why;
         return false;
     }
+    RemoveStaleTemporaries(target);
     return true;
 }
 
