@@ -1,5 +1,6 @@
 // The abinitio command line: exit codes and messages for good and bad use.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -86,6 +87,26 @@ TEST(Tool, ImpossibleOptionsAreRefusedUpFront) {
         EXPECT_EQ(r.code, 2) << c.args << ": " << r.output;
         EXPECT_NE(r.output.find(c.says), std::string::npos) << c.args << ": " << r.output;
     }
+}
+
+// A FIFO given as events, mesh or texture file is refused at once; `timeout` ends a tool that blocks.
+TEST(Tool, FifoArgumentsAreRefusedWithoutBlocking) {
+    std::string fifo = OutputDir() + "/tool-fifo.obj", out = OutputDir() + "/never.png",
+                mesh = std::string(ABINITIO_SOURCE_DIR) + "/assets/meshes/spot/spot_triangulated.obj";
+    std::remove(fifo.c_str());
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    struct Case {
+        std::string args;
+        int code;
+    } cases[] = {{"render chessboard --size 8x8 --events " + fifo + " --out " + out, 2},
+                 {"view " + fifo + " --size 8x8 --out " + out, 1},
+                 {"view " + mesh + " --texture " + fifo + " --size 8x8 --out " + out, 1}};
+    for (const Case &c : cases) {
+        Result r = Tool(c.args, "timeout 20 ");
+        EXPECT_EQ(r.code, c.code) << c.args << ": " << r.output;
+        EXPECT_NE(r.output.find(fifo + ": is a FIFO"), std::string::npos) << c.args << ": " << r.output;
+    }
+    std::remove(fifo.c_str());
 }
 
 // A gallery --out that names a file fails before rendering a single demo.
