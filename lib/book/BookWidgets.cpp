@@ -19,6 +19,7 @@ void Mover::Down(vec3 *p, double x, double y, const mat4 &modelview, const mat4 
     int4 vp;
     vec2 s = abinitio::book::CursorInViewport(x, y, &vp);
     abinitio::Mover::Down(p, s.x, s.y, modelview, persp, vp.i3, vp.i4);
+    pointAtDown = Point();
 }
 
 // As above, for a matrix's origin.
@@ -26,11 +27,13 @@ void Mover::Down(mat4 *t, double x, double y, const mat4 &modelview, const mat4 
     int4 vp;
     vec2 s = abinitio::book::CursorInViewport(x, y, &vp);
     abinitio::Mover::Down(t, s.x, s.y, modelview, persp, vp.i3, vp.i4);
+    pointAtDown = Point();
 }
 
-// As above.
+// As above; the book's Drag reports the change since mouse-down, not since the last Drag.
 vec3 Mover::Drag(double x, double y, const mat4 &modelview, const mat4 &persp) {
     int4 vp;
     vec2 s = abinitio::book::CursorInViewport(x, y, &vp);
-    return abinitio::Mover::Drag(s.x, s.y, modelview, persp, vp.i3, vp.i4);
+    abinitio::Mover::Drag(s.x, s.y, modelview, persp, vp.i3, vp.i4);
+    return Point() - pointAtDown;
 }

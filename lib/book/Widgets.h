@@ -46,6 +46,10 @@ public:
     void Down(T *p, double x, double y, const mat4 &modelview, const mat4 &persp) {
         Down(static_cast<vec3 *>(p), x, y, modelview, persp);
     }
-    // Moves the grabbed point to follow the cursor; returns the displacement.
+    // Moves the grabbed point to follow the cursor; returns its displacement since Down ("the
+    // change from mouse-down", sec. 22.2; the framework's form returns the last step's).
     vec3 Drag(double x, double y, const mat4 &modelview, const mat4 &persp);
+
+private:
+    vec3 pointAtDown;  // where the grabbed point was at the book form's Down
 };

@@ -167,8 +167,10 @@ TEST_P(BookCh11, BonusMultipleLightsWithCursorOffsets) {
         }
     ASSERT_EQ(picked, &lights[1]);
     vec3 before = lights[1].p;
-    mover.Drag(x + 10, y, modelview, persp);
+    mover.Drag(x + 5, y, modelview, persp);
+    vec3 pDif = mover.Drag(x + 10, y, modelview, persp);
     EXPECT_GT(lights[1].p.x, before.x) << "dragged right";
+    EXPECT_NEAR(length(pDif - (lights[1].p - before)), 0, 1e-5f) << "the change from mouse-down (sec. 22.2)";
     EXPECT_NEAR(lights[1].p.y, before.y, 1e-3f);
     // Display: the lights in eye space and their colours, as arrays.
     const char *vertexShader =
