@@ -146,6 +146,25 @@ TEST(GLXtras, MissingUniformIsReportedOnceAndReturnsFalse) {
     EXPECT_NE(out.find("'pont'"), std::string::npos) << out;
 }
 
+// A GL out of memory fails every later call with the same message: it is printed once, all counted.
+TEST(GLXtras, RepeatedGLErrorIsPrintedOnceAndCountedAll) {
+    std::string error;
+    ASSERT_TRUE(MakeHeadlessContextCurrent(Profile::Core, &error)) << error;
+    EnableDebugOutput();
+    ResetGLErrorCount();
+    const char *message = "out of memory allocating a 16384x16384 renderbuffer (test)";
+    testing::internal::CaptureStderr();
+    for (int i = 0; i < 18; i++)
+        glDebugMessageInsert(GL_DEBUG_SOURCE_APPLICATION, GL_DEBUG_TYPE_ERROR, 1, GL_DEBUG_SEVERITY_HIGH, -1,
+                             message);
+    std::string out = testing::internal::GetCapturedStderr();
+    size_t first = out.find(message);
+    ASSERT_NE(first, std::string::npos) << out;
+    EXPECT_EQ(out.find(message, first + 1), std::string::npos) << "printed more than once:\n" << out;
+    EXPECT_EQ(GLErrorCount(), 18);
+    ResetGLErrorCount();
+}
+
 TEST(GLXtras, GLErrorsAreCountedAndPrinted) {
     std::string error;
     ASSERT_TRUE(MakeHeadlessContextCurrent(Profile::Core, &error)) << error;

@@ -316,13 +316,21 @@ int PrintGLErrors(const char *title) {
     return n;
 }
 
+// The last GL error the debug callback printed, so that a run of identical ones prints once.
+static std::string lastDebugError;
+
 static void GLAPIENTRY DebugMessage(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length,
                                     const GLchar *message, const void *user) {
     // Compile errors are reported by CompileShaderViaCode, with the source line; do not repeat them.
     if (source == GL_DEBUG_SOURCE_SHADER_COMPILER) return;
     if (type == GL_DEBUG_TYPE_ERROR) {
         errorCount++;
-        std::fprintf(stderr, "GL error: %s\n", message);
+        // Once the GL is out of memory every later call fails alike: the first says what could not be
+        // allocated, and the identical ones after it are counted (GLErrorCount) but not printed.
+        std::string text = message ? message : "";
+        if (text == lastDebugError) return;
+        lastDebugError = text;
+        std::fprintf(stderr, "GL error: %s\n", text.c_str());
     } else if (severity == GL_DEBUG_SEVERITY_HIGH || severity == GL_DEBUG_SEVERITY_MEDIUM) {
         std::fprintf(stderr, "GL warning: %s\n", message);
     }
@@ -336,7 +344,10 @@ void EnableDebugOutput() {
 }
 
 int GLErrorCount() { return errorCount; }
-void ResetGLErrorCount() { errorCount = 0; }
+void ResetGLErrorCount() {
+    errorCount = 0;
+    lastDebugError.clear();
+}
 
 std::string GLInfoText() {
     auto str = [](GLenum e) {
