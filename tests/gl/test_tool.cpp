@@ -286,6 +286,7 @@ TEST(ToolNew, NeverWritesIntoAFolderWithFiles) {
     EXPECT_NE(r.output.find("not empty"), std::string::npos) << r.output;
     EXPECT_EQ(Slurp(dir + "/main.cpp"), "mine");
     EXPECT_FALSE(std::filesystem::exists(dir + "/CMakeLists.txt"));
+}
 
 // bench: a header, then one line per variant: name, median and p95 milliseconds, fps, renderer;
 // progress on stderr; 1 / median is the fps and the p95 is never below the median.
