@@ -2,8 +2,8 @@
 // screenshot must match the headless render of the same demo, size and time.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>

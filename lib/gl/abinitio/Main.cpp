@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "abinitio/ToolCommands.h"
-#include "abinitio/ToolBench.h"
 
 namespace abinitio {
 
@@ -37,8 +36,7 @@ std::string Usage() {
         "SCRIPT)\n"
         "  gallery [--out DIR]          render every demo and variant into DIR/index.html\n"
         "  view FILE [--out FILE.png]   a mesh (OBJ or STL) in a window, or rendered to a PNG\n"
-        "  info                         OpenGL vendor, renderer, versions, profile and limits\n"
-        "  bench [ID...] [--json]       frame times of demos rendered headless (--size WxH --frames N)\n";
+        "  info                         OpenGL vendor, renderer, versions, profile and limits\n";
     for (const CommandInfo &c : Extra()) text += "  " + c.usage + "\n";
     text += "\n'abinitio COMMAND --help' describes each command.\n";
     return text;
@@ -80,7 +78,6 @@ int Main(int argc, char **argv) {
     if (command == "gallery") return tool::Gallery(args);
     if (command == "info") return tool::Info(args);
     if (command == "view") return tool::View(args);
-    if (command == "bench") return tool::Bench(args);
     for (const CommandInfo &c : Extra())
         if (c.name == command) return c.run(args);
     std::fprintf(stderr, "%s: unknown command '%s'\n\n%s", Name().c_str(), command.c_str(),

@@ -1,17 +1,19 @@
-// ToolBench.cpp: 'abinitio bench' renders demos headless for a number of frames after a warm-up, with a
+// Bench.cpp: 'abinitio bench' renders demos headless for a number of frames after a warm-up, with a
 // glFinish per frame (so the time is the GPU's, not just the time to queue the commands), and
-// reports the median and 95th-percentile frame times on a steady clock.
-#include "abinitio/ToolBench.h"
-
+// reports the median and 95th-percentile frame times on a steady clock. A command of the tool only,
+// registered with abinitio::Main as `new` is.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
-#include "abinitio/ToolCommands.h"
-#include "abinitio/ToolOptions.h"
 #include "abinitio/DemoRunner.h"
 #include "abinitio/Headless.h"
+#include "abinitio/Main.h"
+#include "abinitio/ToolCommands.h"
+#include "abinitio/ToolOptions.h"
 
 namespace abinitio::tool {
 
@@ -38,7 +40,8 @@ struct Entry {
 };
 
 int UsageError(const std::string &why) {
-    std::fprintf(stderr, "abinitio bench: %s (see 'abinitio bench --help')\n", why.c_str());
+    const char *name = ProgramName().c_str();
+    std::fprintf(stderr, "%s bench: %s (see '%s bench --help')\n", name, why.c_str(), name);
     return 2;
 }
 
@@ -130,13 +133,12 @@ void PrintJson(const std::vector<Entry> &entries, int width, int height, int fra
     std::printf("\n]}\n");
 }
 
-}  // namespace
-
+// Times each demo and variant (all when args name none) and prints one line each; returns an exit code.
 int Bench(const std::vector<std::string> &args) {
     Options o(args, {"--size", "--frames", "--variant", "--samples"}, {"--json"});
     if (!o.error.empty()) return UsageError(o.error);
     if (o.help) {
-        std::puts(help);
+        PrintHelp(help);
         return 0;
     }
     int width = 512, height = 512, frames = 60, samples = 4;
@@ -185,5 +187,12 @@ int Bench(const std::vector<std::string> &args) {
         PrintText(entries, width, height, frames);
     return failures ? 1 : 0;
 }
+
+}  // namespace
+
+ABINITIO_COMMAND(
+    bench,
+    {"bench", "bench [ID...] [--json]       frame times of demos rendered headless (--size WxH --frames N)",
+     Bench});
 
 }  // namespace abinitio::tool
