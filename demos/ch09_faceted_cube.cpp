@@ -1,13 +1,14 @@
 // ch09_faceted_cube.cpp — Faceted shading of the cube (book sections 9.1-9.4, figures 9-4 and 9-6)
-// The cube as 24 vertices, 4 per face, each carrying its face's normal (sec. 9.2), lit in the
-// vertex shader by equation 9-1: ambient + two-sided diffuse abs(N.L) + "specular" d^50, with the
-// light an infinite one (the direction lightVec), so a whole face gets one intensity. Left
-// viewport: the colourful cube, each corner's colour times the light. Right viewport: the
-// faceted cube in one colour (exercise 9.3 bonus 2, figure 9-6), one uniform shade per face.
+// Exercise 9.3 bonus 1 as in figure 9-4: left viewport, the original colourful cube of cube-persp
+// (sec. 8.3), unlit; right viewport, the faceted cube: the cube as 24 vertices, 4 per face, each
+// carrying its face's normal (sec. 9.2), its corner colours lit in the vertex shader by equation
+// 9-1 (ambient + two-sided diffuse abs(N.L) + "specular" d^50) with an infinite light (the
+// direction lightVec), so each corner's colour is scaled by its face's one intensity.
 // Both go through the Camera (sec. 8.3), which starts with cube-persp's view.
-// Variants (Tab): flat — the left cube flat-shaded with the `flat` qualifier: each face takes one
-// corner's colour (its first corner that is not black) times its light, so each face is one colour;
-// unlit — the left cube as the original colourful cube with no lighting (figure 9-4, left).
+// Variants (Tab), both bonus 2 (figure 9-6), the right cube changed: flat — flat-shaded with the
+// `flat` qualifier: each face takes one corner's colour (its first corner that is not black) times
+// its light, so each face is one colour; one-colour — the faceted cube in one colour (white), one
+// uniform shade per face.
 // Mouse: drag rotates, shift-drag moves, wheel dollies. Keys: F / shift-F field of view,
 // S / shift-S stretch / unstretch in z (normals then need the inverse transpose, sec. 9.2).
 #include <algorithm>
@@ -90,41 +91,42 @@ std::vector<cube::Vertex> Vertices(bool flat) {
 
 class FacetedCube : public Demo {
 public:
-    // Builds both programs (the flat one for the variant) and the 24-vertex buffer.
+    // Builds both programs (the flat one for the variant) and two 24-vertex buffers: the
+    // original colours, and the flat variant's (each face's provoking vertex has the face's colour).
     bool Init() override {
         smooth.Reset(BuildProgram("smooth"));
         flat.Reset(BuildProgram("flat"));
         if (!smooth || !flat) return Fail("cannot build the shader programs");
         std::vector<int3> triangles = cube::FacetedTriangles();
-        vao.Create();
-        indexBuffer.Create(GL_ELEMENT_ARRAY_BUFFER, triangles.data(), triangles.size() * sizeof(int3));
-        VariantChanged();
+        for (int i = 0; i < 2; i++) {
+            std::vector<cube::Vertex> vertices = Vertices(i == 1);
+            vaos[i].Create();
+            if (i == 0)
+                indexBuffer.Create(GL_ELEMENT_ARRAY_BUFFER, triangles.data(),
+                                   triangles.size() * sizeof(int3));
+            else
+                glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer);  // element binding is per VAO
+            vertexBuffers[i].Create(GL_ARRAY_BUFFER, vertices.data(), vertices.size() * sizeof(cube::Vertex));
+            // Both programs fix the same attribute locations in the shader, so one set serves both.
+            VertexAttribPointer(smooth, "point", 3, sizeof(cube::Vertex), offsetof(cube::Vertex, point));
+            VertexAttribPointer(smooth, "color", 3, sizeof(cube::Vertex), offsetof(cube::Vertex, color));
+            VertexAttribPointer(smooth, "normal", 3, sizeof(cube::Vertex), offsetof(cube::Vertex, normal));
+        }
         return true;
-    }
-
-    // The flat variant gives each face's provoking vertex the face's colour.
-    void VariantChanged() override {
-        std::vector<cube::Vertex> vertices = Vertices(Variant() == "flat");
-        vao.Bind();
-        vertexBuffer.Create(GL_ARRAY_BUFFER, vertices.data(), vertices.size() * sizeof(cube::Vertex));
-        // The flat program has the same attribute locations (fixed in the shader), so one set serves both.
-        VertexAttribPointer(smooth, "point", 3, sizeof(cube::Vertex), offsetof(cube::Vertex, point));
-        VertexAttribPointer(smooth, "color", 3, sizeof(cube::Vertex), offsetof(cube::Vertex, color));
-        VertexAttribPointer(smooth, "normal", 3, sizeof(cube::Vertex), offsetof(cube::Vertex, normal));
     }
 
     // The camera sees one viewport: half the window's width.
     void Resize(int width, int height) override { camera.Resize(std::max(1, width / 2), height); }
 
-    // Colourful cube on the left, one-colour faceted cube on the right.
+    // The original colourful cube on the left, the lit faceted cube on the right.
     void Display(double) override {
         glClearColor(.45f, .5f, .55f, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glEnable(GL_DEPTH_TEST);
         int halfWidth = std::max(1, Width() / 2);  // a 1-pixel-wide window still has a viewport
         mat4 modelview = camera.modelview * Scale(cubeSize, cubeSize, cubeStretch);
-        vao.Bind();
         auto draw = [&](GLuint program, bool colorful, bool lit) {
+            vaos[program == flat ? 1 : 0].Bind();
             glUseProgram(program);
             SetUniform(program, "modelview", modelview);
             SetUniform(program, "persp", camera.persp);
@@ -134,10 +136,10 @@ public:
             SetUniform(program, "lit", lit);
             glDrawElements(GL_TRIANGLES, 3 * 2 * cube::nFaces, GL_UNSIGNED_INT, nullptr);
         };
-        glViewport(0, 0, halfWidth, Height());  // left half: colourful
-        draw(Variant() == "flat" ? flat : smooth, true, Variant() != "unlit");
-        glViewport(halfWidth, 0, halfWidth, Height());  // right half: faceted, one colour
-        draw(smooth, false, true);
+        glViewport(0, 0, halfWidth, Height());  // left half: the original colourful cube, unlit
+        draw(smooth, true, false);
+        glViewport(halfWidth, 0, halfWidth, Height());  // right half: faceted, lit
+        draw(Variant() == "flat" ? flat : smooth, Variant() != "one-colour", true);
         glViewport(0, 0, Width(), Height());
     }
 
@@ -176,8 +178,8 @@ public:
 
 private:
     Program smooth, flat;
-    VertexArray vao;
-    Buffer vertexBuffer, indexBuffer;
+    VertexArray vaos[2];  // original colours; flat variant's colours
+    Buffer vertexBuffers[2], indexBuffer;
     float cubeSize = .05f, cubeStretch = cubeSize;
     Camera camera{250, 500, vec3(15, -30, 0), vec3(0, 0, -1), 30};  // sized by Resize
     float xOffset = 0;  // left edge of the viewport the current drag started in
@@ -190,5 +192,5 @@ ABINITIO_DEMO(FacetedCube,
                .title = "Faceted shading: colourful cube and faceted cube",
                .keys = "drag: rotate; shift-drag: move; wheel: dolly; F / shift-F: field of view; "
                        "S / shift-S: stretch / unstretch in z; Tab: variants",
-               .variants = {{"flat", "bonus 2: flat-shaded colourful cube, one colour per face"},
-                            {"unlit", "bonus 1 as in figure 9-4: the original unlit colourful cube"}}});
+               .variants = {{"flat", "bonus 2: the right cube flat-shaded, one colour per face"},
+                            {"one-colour", "bonus 2: the right cube faceted in one colour"}}});

@@ -1,7 +1,7 @@
-// Probes of chapter 9's picture. faceted-cube: on the right each visible face of the one-colour
-// cube has one shade, the one equation 9-1 gives for its normal and the light; on the left the
-// colourful cube varies in colour within a face — unless flat-shaded (one colour per face) — and
-// unlit it is brighter. Drag and wheel work through the camera.
+// Probes of chapter 9's picture. faceted-cube (figure 9-4): on the left the original colourful
+// cube, unlit; on the right the faceted cube, its corner colours times the shade equation 9-1
+// gives for each face's normal and the light. Flat-shaded, each right face is one colour; in one
+// colour, each right face has one grey shade. Drag and wheel work through the camera.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -66,8 +66,58 @@ int Spread(const std::vector<Rgb> &pixels) {
     return spread;
 }
 
-PROBE_TEST("faceted-cube", FacetedCubeRightFacesHaveOneShadeEach) {
+// Sum of the channels over the viewport starting at x0 (width W/2).
+long Brightness(const Image &image, int x0) {
+    long sum = 0;
+    for (int y = 0; y < H; y++)
+        for (int x = x0; x < x0 + W / 2; x++) {
+            Rgb p = Pixel(image, x, y);
+            sum += p.r + p.g + p.b;
+        }
+    return sum;
+}
+
+// Figure 9-4 / bonus 1: the right cube is the lit *colourful* faceted cube, not a white one.
+PROBE_TEST("faceted-cube", FacetedCubeRightIsLitColourful) {
     Image image = Render("faceted-cube", "", W, H, 1);
+    ASSERT_FALSE(image.Empty());
+    std::vector<FaceSamples> visible = SampleVisibleFaces(image, W / 2);
+    ASSERT_EQ(visible.size(), 3u) << "three faces of the turned cube show";
+    for (const FaceSamples &f : visible) {
+        EXPECT_GT(Spread(f.pixels), 60) << "face " << f.face << " should vary in colour";
+        // Toward each corner, that corner's colour times the face's light (equation 9-1).
+        float light = Intensity(f.eyeNormal);
+        for (int k = 0; k < 4; k++) {
+            vec3 c = colors[faces[f.face][k]] * light * 255.f;
+            Rgb p = f.pixels[1 + k];
+            EXPECT_TRUE(Near(p, int(c.x), int(c.y), int(c.z), 80))
+                << "face " << f.face << " corner " << k << ": " << p.r << " " << p.g << " " << p.b
+                << ", expected " << c.x << " " << c.y << " " << c.z;
+        }
+    }
+}
+
+// Figure 9-4, left: the original colourful cube, unlit, each corner its own colour unscaled; the
+// same geometry as the right one, brighter without the light's dimming.
+TEST(Probe, FacetedCubeLeftIsTheOriginalCube) {
+    Image image = Render("faceted-cube", "", W, H, 1);
+    ASSERT_FALSE(image.Empty());
+    for (const FaceSamples &f : SampleVisibleFaces(image, 0)) {
+        EXPECT_GT(Spread(f.pixels), 60) << "face " << f.face << " should vary in colour";
+        for (int k = 0; k < 4; k++) {
+            vec3 c = colors[faces[f.face][k]] * 255.f;
+            EXPECT_TRUE(Near(f.pixels[1 + k], int(c.x), int(c.y), int(c.z), 80))
+                << "face " << f.face << " corner " << k;
+        }
+    }
+    EXPECT_EQ(Left(image).count, Right(image).count);
+    EXPECT_GT(Brightness(image, 0), Brightness(image, W / 2) + 10000);
+}
+
+// Bonus 2 in one colour: each visible face of the right cube has one grey shade, the one
+// equation 9-1 gives for its normal and the light.
+TEST(Probe, FacetedCubeOneColourFacesHaveOneShadeEach) {
+    Image image = Render("faceted-cube", "one-colour", W, H, 1);
     ASSERT_FALSE(image.Empty());
     std::vector<FaceSamples> visible = SampleVisibleFaces(image, W / 2);
     ASSERT_EQ(visible.size(), 3u) << "three faces of the turned cube show";
@@ -84,21 +134,6 @@ PROBE_TEST("faceted-cube", FacetedCubeRightFacesHaveOneShadeEach) {
     // Faces at different angles to the light differ.
     for (size_t i = 0; i < shades.size(); i++)
         for (size_t j = i + 1; j < shades.size(); j++) EXPECT_GT(std::abs(shades[i] - shades[j]), 20);
-}
-
-TEST(Probe, FacetedCubeLeftIsColourful) {
-    Image image = Render("faceted-cube", "", W, H, 1);
-    ASSERT_FALSE(image.Empty());
-    for (const FaceSamples &f : SampleVisibleFaces(image, 0)) {
-        EXPECT_GT(Spread(f.pixels), 60) << "face " << f.face << " should vary in colour";
-        // The corner colours are lit: the sample toward each corner is that colour times the face's light.
-        float light = Intensity(f.eyeNormal);
-        for (int k = 0; k < 4; k++) {
-            vec3 c = colors[faces[f.face][k]] * light * 255.f;
-            Rgb p = f.pixels[1 + k];
-            EXPECT_TRUE(Near(p, int(c.x), int(c.y), int(c.z), 80)) << "face " << f.face << " corner " << k;
-        }
-    }
 }
 
 // How many pixels of the viewport starting at x0 (width W/2) have each colour, background left out.
@@ -122,13 +157,14 @@ double TopShare(const std::map<int, int> &counts, int n) {
     return total ? double(top) / total : 0;
 }
 
+// Bonus 2 flat-shaded: the right cube shows one colour per face; the left is unchanged.
 TEST(Probe, FacetedCubeFlatVariantHasOneColourPerFace) {
     Image smooth = Render("faceted-cube", "", W, H, 1), flat = Render("faceted-cube", "flat", W, H, 1);
     ASSERT_FALSE(flat.Empty());
     // Smooth, the colourful cube has many colours; flat, three faces show three colours.
-    EXPECT_LT(TopShare(Histogram(smooth, 0), 3), .3);
-    EXPECT_GT(TopShare(Histogram(flat, 0), 3), .9);  // the rest: anti-aliased edges
-    for (const FaceSamples &f : SampleVisibleFaces(flat, 0)) {
+    EXPECT_LT(TopShare(Histogram(smooth, W / 2), 3), .3);
+    EXPECT_GT(TopShare(Histogram(flat, W / 2), 3), .9);  // the rest: anti-aliased edges
+    for (const FaceSamples &f : SampleVisibleFaces(flat, W / 2)) {
         EXPECT_LE(Spread(f.pixels), 2) << "flat face " << f.face;
         // The face's first corner that is not black, times the face's light.
         vec3 c = colors[faces[f.face][0]];
@@ -136,46 +172,23 @@ TEST(Probe, FacetedCubeFlatVariantHasOneColourPerFace) {
         c = c * Intensity(f.eyeNormal) * 255.f;
         EXPECT_TRUE(Near(f.pixels[0], int(c.x), int(c.y), int(c.z), 3)) << "flat face " << f.face;
     }
-    // The right viewport is the same faceted cube in both.
-    Extent a = Right(smooth), b = Right(flat);
-    EXPECT_EQ(a.count, b.count);
-    EXPECT_EQ(Histogram(smooth, W / 2), Histogram(flat, W / 2));
-}
-
-TEST(Probe, FacetedCubeUnlitVariantIsTheOriginalCube) {
-    Image lit = Render("faceted-cube", "", W, H, 1), unlit = Render("faceted-cube", "unlit", W, H, 1);
-    ASSERT_FALSE(unlit.Empty());
-    // The same geometry, but without the light's dimming: brighter overall.
-    auto brightness = [](const Image &image) {
-        long sum = 0;
-        for (int y = 0; y < H; y++)
-            for (int x = 0; x < W / 2; x++) {
-                Rgb p = Pixel(image, x, y);
-                sum += p.r + p.g + p.b;
-            }
-        return sum;
-    };
-    EXPECT_EQ(Left(lit).count, Left(unlit).count);
-    EXPECT_GT(brightness(unlit), brightness(lit) + 10000);
-    // Near each corner its own colour, unscaled.
-    for (const FaceSamples &f : SampleVisibleFaces(unlit, 0))
-        for (int k = 0; k < 4; k++) {
-            vec3 c = colors[faces[f.face][k]] * 255.f;
-            EXPECT_TRUE(Near(f.pixels[1 + k], int(c.x), int(c.y), int(c.z), 80)) << "face " << f.face;
-        }
-    EXPECT_EQ(Histogram(lit, W / 2), Histogram(unlit, W / 2));
+    // The left viewport is the same original cube in every variant.
+    Image oneColour = Render("faceted-cube", "one-colour", W, H, 1);
+    EXPECT_EQ(Right(smooth).count, Right(flat).count);
+    EXPECT_EQ(Histogram(smooth, 0), Histogram(flat, 0));
+    EXPECT_EQ(Histogram(smooth, 0), Histogram(oneColour, 0));
 }
 
 TEST(Probe, FacetedCubeCameraDragAndWheel) {
-    Image still = Render("faceted-cube", "", W, H, 1);
-    Image turned = Render("faceted-cube", "", W, H, 1, Drag(128 + 256, 128, 60, 30));
+    Image still = Render("faceted-cube", "one-colour", W, H, 1);
+    Image turned = Render("faceted-cube", "one-colour", W, H, 1, Drag(128 + 256, 128, 60, 30));
     ASSERT_FALSE(turned.Empty());
     EXPECT_GT(MeanDifference(still, turned), .5);
     // Turned, the faces meet the light at other angles but each still has one shade.
     EXPECT_GT(TopShare(Histogram(turned, W / 2), 3), .9);
     EXPECT_NE(Histogram(turned, W / 2), Histogram(still, W / 2));
     // The wheel dollies the cube nearer.
-    Image nearer = Render("faceted-cube", "", W, H, 1, "0.1 wheel 1; 0.2 wheel 1");
+    Image nearer = Render("faceted-cube", "one-colour", W, H, 1, "0.1 wheel 1; 0.2 wheel 1");
     EXPECT_GT(Right(nearer).count, Right(still).count * 1.3);
     EXPECT_GT(Left(nearer).count, Left(still).count * 1.3);
 }
