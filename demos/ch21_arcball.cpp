@@ -17,6 +17,7 @@
 #include "abinitio/Mesh.h"
 #include "abinitio/Text.h"
 #include "abinitio/Texture.h"
+#include "common/ArcballArc.h"
 
 using namespace abinitio;
 
@@ -26,7 +27,6 @@ const char *meshFile = "meshes/spot/spot_triangulated.obj";
 const vec3 background(.18f, .2f, .24f);
 const vec3 cowColor(.8f, .72f, .55f);      // tan: far from the pure axis colours
 const vec3 circleColor(.85f, .85f, .85f);  // the arcball's outline
-const vec3 arcColor(1, .8f, 0);            // the drag's arc on the sphere
 constexpr float kAxisLength = 1.25f;       // object units: the tips stand clear of the cow
 constexpr float kBallFraction = .4f;       // ball radius as a fraction of min(width, height)
 
@@ -60,15 +60,13 @@ public:
     }
     void MouseButton(float x, float y, int button, bool down, int) override {
         if (button != MouseLeft) return;
-        if (down) {
+        if (down)
             arcball.Down(x, y, cow.toWorld);
-            downPoint = currentPoint = vec2(x, y);
-        } else
+        else
             arcball.Up();
     }
     void MouseMove(float x, float y, int) override {
         if (!arcball.Dragging()) return;
-        currentPoint = vec2(x, y);
         cow.toWorld = arcball.Drag(x, y);
     }
     void Key(int key, int) override {
@@ -79,7 +77,6 @@ private:
     Mesh cow;
     Arcball arcball;
     mat4 view = Translate(0, 0, -5.5f), persp;
-    vec2 downPoint, currentPoint;
 
     // The starting orientation: a three-quarter view of the cow from slightly above.
     void Reset() { cow.toWorld = RotateX(15) * RotateY(145); }
@@ -116,19 +113,8 @@ private:
             RenderText(size * .6f, size * .6f, vec3(1, 1, 1), size, "drag to rotate");
             return;
         }
-        // The arc is the great circle between the two sphere vectors, seen from the front (drop z).
-        vec3 v1 = arcball.BallV(downPoint), v2 = arcball.BallV(currentPoint);
-        std::vector<vec2> arc;
-        for (int i = 0; i <= 32; i++) {
-            float s = i / 32.f;
-            vec3 v = (1 - s) * v1 + s * v2;
-            float len = length(v);
-            if (len > 1e-6f) v = v / len;
-            arc.push_back(c + r * vec2(v.x, v.y));
-        }
-        LineStrip(arc, arcColor, 1, 3);
-        Disk(c + r * vec2(v1.x, v1.y), 10, arcColor);
-        Disk(c + r * vec2(v2.x, v2.y), 10, arcColor, 1, true);
+        // The arc between the arcball's mouse-down and current sphere vectors (common/ArcballArc.h).
+        DrawArcballArc(arcball, Width(), Height());
         // The drag's quaternion as an angle and an axis (in view coordinates).
         Quaternion q = arcball.GetQ();
         float angle = 2 * std::acos(std::clamp(q.w, -1.f, 1.f));

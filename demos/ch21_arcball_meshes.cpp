@@ -3,7 +3,8 @@
 // whose on-screen ball (the circle drawn about the selected one) contains the mouse, nearest centre
 // first. A drag that starts on the mesh's centre dot moves it with the Mover (sec 11.2: in the plane
 // through it facing the viewer); a drag anywhere else inside its circle turns it with an Arcball
-// centred on its projected origin, so it spins about its own centre and the others stay put.
+// centred on its projected origin, so it spins about its own centre and the others stay put; while
+// the button is down the drag's arc is drawn on that mesh's ball, as in `arcball` (sec. 21.7).
 // A click on empty space clears the selection.
 // Keys: drag on a centre dot: move; drag inside a mesh's circle: rotate; wheel: move the selected
 // mesh toward or away from the viewer; R: reset.
@@ -19,6 +20,7 @@
 #include "abinitio/Text.h"
 #include "abinitio/Texture.h"
 #include "abinitio/Widgets.h"
+#include "common/ArcballArc.h"
 #include "common/Shapes.h"
 
 using namespace abinitio;
@@ -74,6 +76,8 @@ public:
             for (int i = 0; i <= 72; i++)
                 circle.push_back(c + r * vec2(std::cos(2 * Pi * i / 72), std::sin(2 * Pi * i / 72)));
             LineStrip(circle, vec3(.85f, .85f, .85f), 1, 2);
+            // The arcball is centred on this mesh's origin while it turns it: the arc lies on this ball.
+            DrawArcballArc(arcball, Width(), Height());
             RenderText(size * .6f, size * .6f, vec3(1, 1, 1), size, "selected: %s (%s)", names[selected],
                        mover.IsDragging()   ? "moving"
                        : arcball.Dragging() ? "rotating"

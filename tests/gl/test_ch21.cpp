@@ -3,7 +3,9 @@
 // sphere vectors (the axis tips land where that rotation, computed here from geometry, puts them);
 // Euler-vs-quaternion at its midpoint puts the slerped pointer where the CPU Slerp does (a quarter
 // turn about y halved) and the Euler one elsewhere; in arcball-meshes a rotating drag on one mesh
-// changes only that mesh and a drag on a centre dot moves only that mesh's origin.
+// changes only that mesh, draws the drag's arc on that mesh's ball while the button is down (as the
+// arcball demo does), and a drag on a centre dot moves only that mesh's origin.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -178,6 +180,40 @@ PROBE_TEST("arcball-meshes", ArcballMeshesRotateDragTurnsOnlyThatMesh) {
     Blob dot = Find(after, IsGreen);
     EXPECT_NEAR(dot.centre.x, c.x, 1) << "a rotation keeps the box's centre";
     EXPECT_NEAR(dot.centre.y, c.y, 1);
+}
+
+// The mesh's arcball radius in pixels: its world ball (.55) projected at its origin's depth.
+float MeshBallRadius(int i) {
+    return length(Screen(kOrigins[i] + vec3(.55f, 0, 0), kMeshesView) - OriginPx(i));
+}
+// The demo's sphere vector under the mouse for the ball of radius r about c (inside the circle).
+vec3 SphereV(vec2 mouse, vec2 c, float r) {
+    vec2 d = (mouse - c) / r;
+    return vec3(d, std::sqrt(std::max(0.f, 1 - dot(d, d))));
+}
+
+PROBE_TEST("arcball-meshes", ArcballMeshesArcIsDrawnDuringDrag) {
+    vec2 c = OriginPx(1), from = c + vec2(30, 0), to = c + vec2(0, 40);
+    float r = MeshBallRadius(1);
+    Image dragging = Render("arcball-meshes", "", kSize, kSize, 1, DragScript(from, to, "", false));
+    Image released = Render("arcball-meshes", "", kSize, kSize, 1, DragScript(from, to));
+    ASSERT_FALSE(dragging.Empty());
+    vec3 v1 = SphereV(from, c, r), v2 = SphereV(to, c, r);
+    auto yellow = [](Rgb p) { return Near(p, 255, 204, 0, 40); };
+    // Points along the great-circle arc between the two sphere vectors, seen from the front, from its
+    // down end (a dot; the mouse end is a ring, hollow at its centre).
+    for (float s : {0.f, .25f, .5f, .75f}) {
+        vec3 v = normalize((1 - s) * v1 + s * v2);
+        vec2 p = c + r * vec2(v.x, v.y);
+        int x = int(std::lround(p.x)), y = int(std::lround(p.y));
+        EXPECT_TRUE(yellow(Pixel(dragging, x, y))) << "no arc at s = " << s << " (" << x << ", " << y << ")";
+        EXPECT_FALSE(yellow(Pixel(released, x, y))) << "the arc stays after the button is up, s = " << s;
+    }
+    // The arc lies on the box's ball: nothing yellow outside its circle.
+    Blob arc = Find(dragging, yellow);
+    EXPECT_GT(arc.count, 100) << "the arc is missing";
+    EXPECT_EQ(Find(dragging, yellow, 0, int(c.x - r) - 8).count, 0) << "yellow left of the box's ball";
+    EXPECT_EQ(Find(dragging, yellow, int(c.x + r) + 8).count, 0) << "yellow right of the box's ball";
 }
 
 PROBE_TEST("arcball-meshes", ArcballMeshesDotDragMovesOnlyThatMesh) {
