@@ -1,16 +1,19 @@
 // ch07_cube_persp.cpp — Exercise: Cube in Perspective (book section 7.6, figures 7-11 and 7-12)
 // A colourful cube (one colour per corner) seen through Perspective(fieldOfView, aspect, near, far):
-// the left half of the window shows it solid, the right half the same cube outlined, one
-// GL_LINE_LOOP per face. Each half is its own glViewport of w/2 x h, and the aspect ratio comes
-// from that half, so the cube keeps its shape whatever the window's size (sec. 7.5).
+// the left half of the window shows it solid, the right half the same cube outlined face by face
+// with lines 5 pixels wide (fig. 7-11). Each half is its own glViewport of w/2 x h, and the aspect
+// ratio comes from that half, so the cube keeps its shape whatever the window's size (sec. 7.5).
 // It starts turned by RotateY(-30)*RotateX(15) so three faces show; a drag of (+100, +50) pixels
 // brings it back to face the eye squarely.
 // Keys: F / shift-F widen / narrow the field of view (5 to 150 degrees); S / shift-S stretch /
-// unstretch the cube along its z axis (bonus 1). Mouse: drag rotates, shift-drag moves, wheel dollies.
+// unstretch the cube along its z axis (bonus 1). Mouse: drag rotates, shift-drag moves, wheel
+// dollies as the book's code does: forward (spin > 0) pushes the cube away, back brings it nearer.
+// Differs from the book: no glLineWidth(5) in the core profile, so each face's loop is Draw.h's Lines.
 #include <algorithm>
 #include <cmath>
 
 #include "abinitio/Demo.h"
+#include "abinitio/Draw.h"
 #include "abinitio/GLObjects.h"
 #include "common/Cube.h"
 
@@ -43,7 +46,7 @@ const char *pixelShader = R"(
 
 class CubePersp : public Demo {
 public:
-    // Builds the program and one buffer of points then colours, with triangles then faces as indices.
+    // Builds the program and one buffer of points then colours, with the triangles as indices.
     bool Init() override {
         program.Reset(LinkProgramViaCode(&vertexShader, &pixelShader));
         if (!program) return Fail("cannot build the shader program");
@@ -52,9 +55,7 @@ public:
         glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof(cube::points), cube::points);
         glBufferSubData(GL_ARRAY_BUFFER, sizeof(cube::points), sizeof(cube::colors), cube::colors);
         // Core profile: glDrawElements reads indices from a bound element buffer, not client memory.
-        indexBuffer.Create(GL_ELEMENT_ARRAY_BUFFER, nullptr, sizeof(cube::triangles) + sizeof(cube::faces));
-        glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, sizeof(cube::triangles), cube::triangles);
-        glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, sizeof(cube::triangles), sizeof(cube::faces), cube::faces);
+        indexBuffer.Create(GL_ELEMENT_ARRAY_BUFFER, cube::triangles, sizeof(cube::triangles));
         VertexAttribPointer(program, "point", 3, 0, size_t(0));
         VertexAttribPointer(program, "color", 3, 0, sizeof(cube::points));
         return true;
@@ -77,9 +78,13 @@ public:
         glViewport(0, 0, halfWidth, Height());  // left half: solid cube
         glDrawElements(GL_TRIANGLES, 3 * cube::nTriangles, GL_UNSIGNED_INT, nullptr);
         glViewport(halfWidth, 0, halfWidth, Height());  // right half: line-drawn cube
-        for (int i = 0; i < cube::nFaces; i++)
-            glDrawElements(GL_LINE_LOOP, 4, GL_UNSIGNED_INT,
-                           reinterpret_cast<void *>(sizeof(cube::triangles) + i * sizeof(int4)));
+        // The book's glLineWidth(5) and one GL_LINE_LOOP per face, as 5-pixel thick lines.
+        UseDrawShader(persp * modelview, halfWidth, Height());
+        for (int i = 0; i < cube::nFaces; i++)  // draw outline each face
+            for (int k = 0; k < 4; k++) {
+                int a = cube::faces[i][k], b = cube::faces[i][(k + 1) % 4];
+                Line(cube::points[a], cube::points[b], lineWidth, cube::colors[a], cube::colors[b]);
+            }
         glViewport(0, 0, Width(), Height());
     }
 
@@ -107,10 +112,10 @@ public:
             rotNew = rotOld + rotSpeed * vec2(dif.x, -dif.y);
     }
 
-    // Dolly: wheel forward brings the cube nearer, as the Camera of ch. 8 does, so that it can
-    // be pushed through the near clipping plane.
+    // Dolly, the book's way: wheel forward (spin > 0) moves the cube away down -z, back brings it
+    // nearer, so that it can be pulled through the near clipping plane.
     void MouseWheel(float spin, int mods) override {
-        tranNew.z += spin > 0 ? .1f : -.1f;
+        tranNew.z += spin > 0 ? -.1f : .1f;  // dolly in/out
         tranOld.z = tranNew.z;
     }
 
@@ -132,6 +137,7 @@ private:
     VertexArray vao;
     Buffer vertexBuffer, indexBuffer;
     float fieldOfView = 30, cubeSize = .05f, cubeStretch = cubeSize;
+    float lineWidth = 5;                               // pixels, the book's glLineWidth(5)
     float nearDist = .001f, farDist = 500;             // distances along the -z axis
     vec2 mouseDown, rotOld{-30, 15}, rotNew = rotOld;  // .x about the Y axis, .y about X, in degrees
     vec3 tranOld{0, 0, -1}, tranNew = tranOld;         // away from the eye, clear of the near plane

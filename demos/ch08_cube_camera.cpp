@@ -1,9 +1,10 @@
 // ch08_cube_camera.cpp — Exercise: the perspective cube through the Camera class (book section 8.3)
-// The picture of exercise 7.6 — a colourful cube solid in the left viewport and outlined with one
-// GL_LINE_LOOP per face in the right — but the mouse now works through Camera (sec. 8.2): a drag
-// turns the cube with the arcball and keeps the horizon level, shift-drag moves it, the wheel
-// dollies. The camera is given the half-window size (the book's Camera(winWidth/2, winHeight,
-// ...)), so its aspect ratio and arcball fit one viewport; a drag in either half works the same.
+// The picture of exercise 7.6 — a colourful cube solid in the left viewport and outlined face by
+// face with 5-pixel lines in the right (Draw.h's thick Lines, as in cube-persp) — but the mouse
+// now works through Camera (sec. 8.2): a drag turns the cube with the arcball and keeps the
+// horizon level, shift-drag moves it, the wheel dollies. The camera is given the half-window size
+// (the book's Camera(winWidth/2, winHeight, ...)), so its aspect ratio and arcball fit one
+// viewport; a drag in either half works the same.
 // It starts with the rotation (15, -30, 0) of cube-persp's starting view, so the two match.
 // Keys: F / shift-F widen / narrow the field of view (5 to 150 degrees); S / shift-S stretch /
 // unstretch the cube along its z axis.
@@ -12,6 +13,7 @@
 
 #include "abinitio/Camera.h"
 #include "abinitio/Demo.h"
+#include "abinitio/Draw.h"
 #include "abinitio/GLObjects.h"
 #include "common/Cube.h"
 
@@ -44,7 +46,7 @@ const char *pixelShader = R"(
 
 class CubeCamera : public Demo {
 public:
-    // Builds the program and one buffer of points then colours, with triangles then faces as indices.
+    // Builds the program and one buffer of points then colours, with the triangles as indices.
     bool Init() override {
         program.Reset(LinkProgramViaCode(&vertexShader, &pixelShader));
         if (!program) return Fail("cannot build the shader program");
@@ -52,9 +54,7 @@ public:
         vertexBuffer.Create(GL_ARRAY_BUFFER, nullptr, sizeof(cube::points) + sizeof(cube::colors));
         glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof(cube::points), cube::points);
         glBufferSubData(GL_ARRAY_BUFFER, sizeof(cube::points), sizeof(cube::colors), cube::colors);
-        indexBuffer.Create(GL_ELEMENT_ARRAY_BUFFER, nullptr, sizeof(cube::triangles) + sizeof(cube::faces));
-        glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, sizeof(cube::triangles), cube::triangles);
-        glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, sizeof(cube::triangles), sizeof(cube::faces), cube::faces);
+        indexBuffer.Create(GL_ELEMENT_ARRAY_BUFFER, cube::triangles, sizeof(cube::triangles));
         VertexAttribPointer(program, "point", 3, 0, size_t(0));
         VertexAttribPointer(program, "color", 3, 0, sizeof(cube::points));
         return true;
@@ -71,14 +71,19 @@ public:
         int halfWidth = std::max(1, Width() / 2);  // a 1-pixel-wide window still has a viewport
         glUseProgram(program);
         // The camera has no scale of its own: the cube's size and stretch come after it.
-        SetUniform(program, "view", camera.fullview * Scale(cubeSize, cubeSize, cubeStretch));
+        mat4 view = camera.fullview * Scale(cubeSize, cubeSize, cubeStretch);
+        SetUniform(program, "view", view);
         vao.Bind();
         glViewport(0, 0, halfWidth, Height());  // left half: solid cube
         glDrawElements(GL_TRIANGLES, 3 * cube::nTriangles, GL_UNSIGNED_INT, nullptr);
         glViewport(halfWidth, 0, halfWidth, Height());  // right half: line-drawn cube
+        // Exercise 7.6's glLineWidth(5) outline of each face, as thick lines (none in the core profile).
+        UseDrawShader(view, halfWidth, Height());
         for (int i = 0; i < cube::nFaces; i++)
-            glDrawElements(GL_LINE_LOOP, 4, GL_UNSIGNED_INT,
-                           reinterpret_cast<void *>(sizeof(cube::triangles) + i * sizeof(int4)));
+            for (int k = 0; k < 4; k++) {
+                int a = cube::faces[i][k], b = cube::faces[i][(k + 1) % 4];
+                Line(cube::points[a], cube::points[b], lineWidth, cube::colors[a], cube::colors[b]);
+            }
         glViewport(0, 0, Width(), Height());
     }
 
@@ -122,7 +127,7 @@ private:
     Program program;
     VertexArray vao;
     Buffer vertexBuffer, indexBuffer;
-    float cubeSize = .05f, cubeStretch = cubeSize;
+    float cubeSize = .05f, cubeStretch = cubeSize, lineWidth = 5;  // lineWidth in pixels
     // Sized properly by Resize before the first frame; initial turn, then 1 unit down -z, 30 degrees.
     Camera camera{250, 500, vec3(15, -30, 0), vec3(0, 0, -1), 30};
     float xOffset = 0;  // left edge of the viewport the current drag started in

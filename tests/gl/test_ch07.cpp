@@ -21,41 +21,65 @@ double FaceHeight(int h, double fov = 30, double distance = 1, double stretch = 
 }
 
 PROBE_TEST("cube-persp", CubePerspSolidLeftOutlinedRight) {
-    Image image = Render("cube-persp", "", 512, 256, 1);
+    // Large enough that the 5-pixel lines leave most of the outlined cube's box empty.
+    Image image = Render("cube-persp", "", 1024, 512, 1);
     ASSERT_FALSE(image.Empty());
     Extent solid = Left(image), lines = Right(image);
-    ASSERT_GT(solid.count, 500) << "no cube on the left";
-    ASSERT_GT(lines.count, 100) << "no lines on the right";
-    // The same cube in both viewports, each centred in its half.
-    EXPECT_NEAR(solid.Width(), lines.Width(), 3);
-    EXPECT_NEAR(solid.Height(), lines.Height(), 3);
-    EXPECT_NEAR(solid.CentreX(), 128, 12);
-    EXPECT_NEAR(lines.CentreX(), 384, 12);
+    ASSERT_GT(solid.count, 2000) << "no cube on the left";
+    ASSERT_GT(lines.count, 400) << "no lines on the right";
+    // The same cube in both viewports, each centred in its half; the lines reach half their
+    // width (2.5 pixels) past the silhouette on every side.
+    EXPECT_NEAR(lines.Width(), solid.Width() + 5, 3);
+    EXPECT_NEAR(lines.Height(), solid.Height() + 5, 3);
+    EXPECT_NEAR(solid.CentreX(), 256, 12);
+    EXPECT_NEAR(lines.CentreX(), 768, 12);
     // Solid: the silhouette fills most of its box. Lines: mostly background inside the box.
     EXPECT_GT(solid.Fill(), .65f);
-    EXPECT_LT(lines.Fill(), .25f);
-    // Each line is thin: every run of line pixels along the middle row is at most 3 pixels.
+    EXPECT_LT(lines.Fill(), .35f);
+}
+
+// Lengths of the runs of non-background pixels from (x, y) in steps of (dx, dy), n steps.
+std::vector<int> Runs(const Image &image, int x, int y, int dx, int dy, int n) {
+    std::vector<int> runs;
     Rgb bg = Background(image);
-    int run = 0, longest = 0;
-    for (int x = 256; x < 512; x++) {
-        run = IsShape(Pixel(image, x, int(lines.CentreY())), bg) ? run + 1 : 0;
-        longest = std::max(longest, run);
+    int run = 0;
+    for (int i = 0; i <= n; i++, x += dx, y += dy) {
+        bool in = i < n && IsShape(Pixel(image, x, y), bg);
+        if (in) run++;
+        if (!in && run > 0) runs.push_back(run), run = 0;
     }
-    EXPECT_LE(longest, 3);
+    return runs;
+}
+
+PROBE_TEST("cube-persp", CubePerspLinesAreFivePixelsWide) {
+    // Fig. 7-11 / glLineWidth(5): head-on, the near and far faces' edges are vertical and
+    // horizontal, so the middle row and column cross each edge square on; each crossing is about
+    // 5 pixels. Rendered large, so that a near edge and the far edge beside it (about 9 pixels
+    // apart here) are not one run.
+    Image image = Render("cube-persp", "", 1024, 1024, 1, kHeadOn);
+    ASSERT_FALSE(image.Empty());
+    Extent lines = Right(image);
+    std::vector<int> across = Runs(image, 512, int(lines.CentreY()), 1, 0, 512);
+    std::vector<int> down = Runs(image, int(lines.CentreX()), 0, 0, 1, 1024);
+    ASSERT_EQ(across.size(), 4u) << "the near and far faces' left and right edges";
+    ASSERT_EQ(down.size(), 4u) << "the near and far faces' bottom and top edges";
+    for (int run : across) EXPECT_NEAR(run, 5, 1) << "across a vertical edge";
+    for (int run : down) EXPECT_NEAR(run, 5, 1) << "across a horizontal edge";
 }
 
 PROBE_TEST("cube-persp", CubePerspFarFaceIsSmaller) {
     // Head-on and stretched in z: along the middle row of the outline cross the near face's
     // vertical edges (outer pair) and the far face's (inner pair), in the ratio of their distances.
-    Image image = Render("cube-persp", "", 512, 256, 1, Presses("S", 5) + kHeadOn);
+    // Rendered large enough that the 5-pixel lines of the two faces stay apart.
+    Image image = Render("cube-persp", "", 1024, 512, 1, Presses("S", 5) + kHeadOn);
     ASSERT_FALSE(image.Empty());
-    std::vector<float> x = Crossings(image, 128, 256, 512);
+    std::vector<float> x = Crossings(image, 256, 512, 1024);
     ASSERT_EQ(x.size(), 4u) << "expected the near and far faces' vertical edges";
     double outer = x[3] - x[0], inner = x[2] - x[1];
     double stretch = .05 * std::pow(1.1, 5);
     EXPECT_GT(outer, inner + 4);
     EXPECT_NEAR(outer / inner, (1 + stretch) / (1 - stretch), .04);
-    EXPECT_NEAR(outer, FaceHeight(256, 30, 1, stretch), 2);
+    EXPECT_NEAR(outer, FaceHeight(512, 30, 1, stretch), 2);
 }
 
 // The unrotated cube's silhouette (its near face) in the left viewport is square and as tall as the
@@ -111,12 +135,13 @@ TEST(Probe, CubePerspStretchLengthensZ) {
     EXPECT_NEAR(double(squashed.Width()) / plain.Width(), std::pow(.9, 3), .05);
 }
 
-TEST(Probe, CubePerspWheelDollies) {
+PROBE_TEST("cube-persp", CubePerspWheelDolliesTheBooksWay) {
     double base = Left(Render("cube-persp", "", 512, 256, 1, kHeadOn)).Height();
-    // Each wheel step moves the cube .1 along z: forward nearer (to z = -.8), back farther (-1.2).
-    double nearer =
-        Left(Render("cube-persp", "", 512, 256, 1, "0.1 wheel 1; 0.2 wheel 1; " + kHeadOn)).Height();
+    // Each wheel step moves the cube .1 along z the book's way (tranNew.z += spin > 0 ? -.1f : .1f):
+    // forward farther (to z = -1.2), back nearer (-.8).
     double farther =
+        Left(Render("cube-persp", "", 512, 256, 1, "0.1 wheel 1; 0.2 wheel 1; " + kHeadOn)).Height();
+    double nearer =
         Left(Render("cube-persp", "", 512, 256, 1, "0.1 wheel -1; 0.2 wheel -1; " + kHeadOn)).Height();
     EXPECT_NEAR(nearer / base, FaceHeight(256, 30, .8) / FaceHeight(256), .04);
     EXPECT_NEAR(farther / base, FaceHeight(256, 30, 1.2) / FaceHeight(256), .04);

@@ -19,8 +19,9 @@ PROBE_TEST("cube-camera", CubeCameraShowsCubePerspsPicture) {
         EXPECT_LT(MeanDifference(camera, persp), .5) << w << "x" << h;
         Extent solid = Left(camera), lines = Right(camera);
         EXPECT_GT(solid.Fill(), .65f) << "solid on the left";
-        EXPECT_LT(lines.Fill(), .25f) << "outlined on the right";
-        EXPECT_NEAR(solid.Width(), lines.Width(), 3);
+        // Outlined on the right: at these sizes the 5-pixel lines cover about half their box.
+        EXPECT_LT(lines.Fill(), solid.Fill() - .25f) << "outlined on the right";
+        EXPECT_NEAR(lines.Width(), solid.Width() + 5, 3);  // lines reach 2.5 pixels past each side
         EXPECT_NEAR(solid.CentreX(), w / 4.0, 12);
         EXPECT_NEAR(lines.CentreX(), 3 * w / 4.0, 12);
     }
