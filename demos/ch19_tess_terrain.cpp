@@ -1,27 +1,31 @@
 // ch19_tess_terrain.cpp — Tessellation of a Height Field (book section 19.1, and its exercise)
 // One quad patch, tessellated by the GPU (layout quads, equal_spacing) into level x level sub-quads,
 // is displaced along z by a height field in the evaluation shader, bump-mapped in the pixel shader
-// with the height field's normal map (GetNormals, sec. 14.1; its x, y scaled by heightScale as sec. 9.2
+// with the height field's normal map (GetNormals, sec. 14.1; its x, y scaled by the relief as sec. 9.2
 // requires), coloured by a texture map and lit by three lights that circle slowly above it, so the
 // bump detail shows as they move. The book uses a Yosemite depth map and satellite photo; here the
 // height field is fractal noise (NoiseHeightField) and the texture a colour ramp of the same heights
 // (valley green, rock brown, snow). The tessellation levels come from glPatchParameterfv's defaults,
-// as the book sets them, so no control shader is needed; the title bar shows the level and the
-// number of triangles GL_PRIMITIVES_GENERATED counted (2 x level x level).
+// as the book sets them, so no control shader is needed; Display makes sec. 19.1's calls itself
+// (glPatchParameterfv, glPatchParameteri(GL_PATCH_VERTICES, 4), glDrawArrays(GL_PATCHES, 0, 4)). The
+// title bar shows the level and the triangles GL_PRIMITIVES_GENERATED counted (2 x level x level).
 // Keys: - and = lower and raise the level by one (with shift: halve, double; 1..64); W toggles
 // wireframe; B toggles the bump map; drag rotates, shift-drag or right-drag moves, wheel dollies.
-// Variants (Tab): flat — no displacement (heightScale 0), the plain quad with bump and texture;
-// wireframe — the tessellation's triangles (at level 16) drawn as lines over the shaded terrain.
+// Variants (Tab): flat — no displacement (heightScale 0), the plain quad with bump and texture, as
+// fig. 19-2's "flat, bump-mapped"; wireframe — the level 16 triangles as lines over the terrain.
+// Differs from the book: the bump's x, y are scaled by bumpScale (the map's relief), not heightScale,
+// so the flat quad (heightScale 0) keeps its bumps; the two are equal on the displaced terrain.
+// Differs from the book: the normal map stores z as (n.z+1)/2, so BumpNormal decodes it as 2b-1.
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "abinitio/Camera.h"
 #include "abinitio/Demo.h"
+#include "abinitio/Events.h"
 #include "abinitio/GLObjects.h"
 #include "abinitio/ImageOps.h"
 #include "abinitio/Texture.h"
-#include "common/QuadPatch.h"
 
 using namespace abinitio;
 
@@ -56,14 +60,17 @@ const char *tessEvalShader = R"(
 )";
 
 // Sec 19.1's pixel shader: the bump normal (GetNormals' encoding, made over the same [-1,1]^2 square,
-// so scaling its x and y by heightScale gives the displaced surface's normal), textured Phong shading
-// summed over three eye-space lights, two-sided so the underside is lit as seen.
+// so scaling its x and y by the relief gives the normal of the surface the bump map depicts: the
+// displaced one when bumpScale = heightScale, and still that one on the flat quad, where heightScale is
+// 0 and would flatten the normal too), textured Phong shading summed over three eye-space lights,
+// two-sided so the underside is lit as seen (the side from the triangle's facing: a bump normal tilted
+// away from the eye on the upper side is still the upper side, and flipping it would blacken it).
 const char *pixelShader = R"(
     #version 410 core
     in vec3 tePoint;
     in vec2 teUv;
     out vec4 pColor;
-    uniform float heightScale = 0;
+    uniform float bumpScale = 0;   // the relief of the bump map, independent of the displacement
     uniform mat4 modelview;
     uniform sampler2D bumpMap, textureMap;
     uniform bool useBump = true, lines = false;
@@ -76,10 +83,14 @@ const char *pixelShader = R"(
     void main() {
         if (lines) { pColor = vec4(1, 1, .4, 1); return; }
         vec3 b = useBump ? BumpNormal(teUv) : vec3(0, 0, 1);
-        vec3 n = vec3(b.x*heightScale, b.y*heightScale, b.z);
+        vec3 n = vec3(b.x*bumpScale, b.y*bumpScale, b.z);
         vec3 N = normalize((modelview*vec4(n, 0)).xyz);
         vec3 E = -normalize(tePoint);
-        if (dot(N, E) < 0) N = -N;
+        // The underside is where (u, v) turn clockwise on the screen (the patch is ccw seen from +z);
+        // the face decides the side, not the bumped N. (gl_FrontFacing, the same test, breaks the
+        // wireframe pass's lines on Mesa llvmpipe.)
+        vec2 du = dFdx(teUv), dv = dFdy(teUv);
+        if (du.s*dv.t-du.t*dv.s < 0) N = -N;
         vec3 color = texture(textureMap, teUv).rgb;
         float d = 0, s = 0;
         for (int i = 0; i < 3; i++) {
@@ -92,6 +103,7 @@ const char *pixelShader = R"(
 )";
 
 constexpr int kMapSize = 256;         // height, normal and texture maps, pixels a side
+constexpr int kMaxLevel = 64;         // GL_MAX_TESS_GEN_LEVEL is at least 64
 constexpr int kDefaultLevel = 32;     // 2048 triangles: fine enough for the noise's larger hills
 constexpr float kHeightScale = .45f;  // displacement of a height of 1, in the quad's units (it is 2 wide)
 const vec3 kLights[3] = {{-2, 1, 2}, {2, 1.5f, 1.5f}, {0, -2.5f, 2}};  // world space, at time 0
@@ -129,14 +141,18 @@ public:
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
         }
-        patch.Create();
+        vao.Create();  // core profile draws need a vertex array, even with no attributes
+        glBindVertexArray(0);
+        GLuint q = 0;
+        glGenQueries(1, &q);
+        query.Reset(q);
         VariantChanged();
         return true;
     }
     // Each variant starts at the default level with its own displacement and line setting.
     void VariantChanged() override {
         wireframe = Variant() == "wireframe";
-        patch.level = wireframe ? kDefaultLevel / 2 : kDefaultLevel;  // coarser, so the lines stay apart
+        level = wireframe ? kDefaultLevel / 2 : kDefaultLevel;  // coarser, so the lines stay apart
         useBump = true;
     }
     void Resize(int width, int height) override { camera.Resize(width, height); }
@@ -147,7 +163,9 @@ public:
         glUseProgram(program);
         SetUniform(program, "modelview", camera.modelview);
         SetUniform(program, "persp", camera.persp);
+        // Flat displaces nothing but keeps the bump map's relief: fig. 19-2's flat, bump-mapped quad.
         SetUniform(program, "heightScale", Variant() == "flat" ? 0.f : kHeightScale);
+        SetUniform(program, "bumpScale", kHeightScale);
         SetUniform(program, "heightField", 0);
         SetUniform(program, "bumpMap", 1);
         SetUniform(program, "textureMap", 2);
@@ -167,7 +185,7 @@ public:
             eye[i] = vec3(h.x, h.y, h.z);
         }
         SetUniform3v(program, "lights", 3, &eye[0].x);
-        status = patch.Draw(program, wireframe);
+        DrawPatch();
     }
     void MouseButton(float x, float y, int button, bool down, int mods) override {
         if (down)
@@ -179,16 +197,50 @@ public:
         if (camera.down) camera.MouseDrag(x, y, mods & ModShift);
     }
     void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
-    // The level keys (- and =, shift halves or doubles), W wireframe, B bump map.
+    // The level keys (- and =, shift halves or doubles, kept in 1..64), W wireframe, B bump map.
     void Key(int key, int mods) override {
-        patch.Key(key, mods);
+        bool shift = mods & ModShift;
+        if (key == '-') level = shift ? level / 2 : level - 1;
+        if (key == '=') level = shift ? level * 2 : level + 1;
+        level = std::clamp(level, 1, kMaxLevel);
         if (key == 'W') wireframe = !wireframe;
         if (key == 'B') useBump = !useBump;
     }
 
 private:
+    // Sec 19.1's Display calls: the tessellation levels as patch defaults (so no control shader), then
+    // one four-sided patch, its triangles counted for the status; again as lines for the wireframe.
+    void DrawPatch() {
+        float r = float(level);
+        float outerLevels[] = {r, r, r, r}, innerLevels[] = {r, r};  // floats, but use is integer
+        glPatchParameterfv(GL_PATCH_DEFAULT_OUTER_LEVEL, outerLevels);
+        glPatchParameterfv(GL_PATCH_DEFAULT_INNER_LEVEL, innerLevels);
+        glPatchParameteri(GL_PATCH_VERTICES, 4);  // patch is four-sided
+        vao.Bind();
+        SetUniform(program, "lines", false);
+        glBeginQuery(GL_PRIMITIVES_GENERATED, query);
+        glDrawArrays(GL_PATCHES, 0, 4);  // draw one 4-sided patch
+        glEndQuery(GL_PRIMITIVES_GENERATED);
+        if (wireframe) {
+            // The lines a little nearer than the surface they lie on, so the depth test keeps them.
+            glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+            glEnable(GL_POLYGON_OFFSET_LINE);
+            glPolygonOffset(-1, -1);
+            SetUniform(program, "lines", true);
+            glDrawArrays(GL_PATCHES, 0, 4);
+            glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+            glDisable(GL_POLYGON_OFFSET_LINE);
+        }
+        glBindVertexArray(0);
+        GLuint triangles = 0;
+        glGetQueryObjectuiv(query, GL_QUERY_RESULT, &triangles);
+        status = "level " + std::to_string(level) + ": " + std::to_string(triangles) + " triangles";
+    }
+
     Program program;
-    QuadPatch patch{kDefaultLevel};
+    VertexArray vao;
+    Query query;
+    int level = kDefaultLevel;
     Texture heightField, bumpMap, textureMap;
     bool wireframe = false, useBump = true;
     // Looking down on the terrain at 55 degrees from the front, the quad filling most of the window.

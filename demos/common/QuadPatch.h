@@ -2,7 +2,8 @@
 // it needs no vertex buffer — tessellated at one level for every outer and inner edge (set as the
 // patch defaults, so no control shader), drawn shaded and, if asked, as lines over the surface.
 // The triangles made are counted with GL_PRIMITIVES_GENERATED for the demo's status line.
-// The demos using it (tess-terrain, tess-sphere, tess-shapes) supply the shaders.
+// The demos using it (tess-sphere, tess-shapes) supply the shaders; tess-terrain, the first, makes
+// these calls itself, as sec. 19.1 shows them.
 #pragma once
 #include <algorithm>
 #include <string>

@@ -1,10 +1,11 @@
 // Probes of chapter 19's tess-terrain, tess-sphere, tess-shapes and tess-curve demos: the primitives
 // GL_PRIMITIVES_GENERATED counted (shown in each demo's status) are what the level implies (quads:
 // 2 L^2 triangles, isolines: L segments) as the keys change it; the terrain is displaced (its flat
-// variant covers exactly the projected quad, the default does not); the globe's silhouette is a circle
-// of the radius the camera predicts and it is textured (ocean and land); the cylinder's and torus's
-// silhouettes are where densely sampled CPU copies of the shader's functions project; the curve's pixels
-// lie on the CPU Bezier's projection, before and after a control point is dragged.
+// variant covers exactly the projected quad, the default does not) and both are bump-mapped; the
+// globe's silhouette is a circle of the radius the camera predicts and it is textured (ocean and land);
+// the cylinder's and torus's silhouettes are where densely sampled CPU copies of the shader's functions
+// project; the curve's pixels lie on the CPU Bezier's projection, before and after a control point is
+// dragged.
 // The demos' views are repeated here; the silhouette tests fail if they drift.
 #include <algorithm>
 #include <cmath>
@@ -156,6 +157,35 @@ PROBE_TEST("tess-terrain", FlatVariantIsTheQuadAndTheDefaultIsDisplaced) {
     int above = Outside(terrainCover, quad, kTerrainSize, 2);
     EXPECT_GT(above, 300) << "the default terrain should rise above the flat quad";
     EXPECT_GT(MeanDifference(flat, terrain), 10);
+}
+
+// Fig. 19-2's "flat, bump-mapped": with no displacement (heightScale 0) the bump map still shades the
+// quad, so turning it off (B) changes the picture about as much as it does on the displaced terrain;
+// and the bumps tilted away from the eye stay lit (two-sided lighting must not flip them to black).
+PROBE_TEST("tess-terrain", FlatVariantIsStillBumpMapped) {
+    Image flatBump = RunWithKeys("tess-terrain", "flat", kTerrainSize).image;
+    Image flatPlain = RunWithKeys("tess-terrain", "flat", kTerrainSize, {{'B', 0}}).image;
+    Image terrainBump = RunWithKeys("tess-terrain", "", kTerrainSize).image;
+    Image terrainPlain = RunWithKeys("tess-terrain", "", kTerrainSize, {{'B', 0}}).image;
+    ASSERT_FALSE(flatBump.Empty());
+    ASSERT_FALSE(flatPlain.Empty());
+    double flatChange = MeanDifference(flatBump, flatPlain),
+           terrainChange = MeanDifference(terrainBump, terrainPlain);
+    // Over the whole picture, about half of it sky; both change by about 3 a channel (0 on the
+    // flat quad when heightScale also scaled the bump normal).
+    EXPECT_GT(flatChange, 1.5) << "a height scale of 0 cancelled the bump normal";
+    EXPECT_GT(flatChange, terrainChange / 2)
+        << "the flat quad's bumps are much fainter than the terrain's (" << terrainChange << ")";
+    // A bump normal tilted away from the eye is still on the upper side: lit, not flipped to black.
+    for (const Image *image : {&flatBump, &terrainBump}) {
+        int black = 0;
+        for (int y = 0; y < image->height; y++)
+            for (int x = 0; x < image->width; x++) {
+                Rgb c = Pixel(*image, x, y);
+                black += std::max({c.r, c.g, c.b}) < 30;
+            }
+        EXPECT_LT(black, 10) << (image == &flatBump ? "flat" : "terrain") << ": near-black pixels " << black;
+    }
 }
 
 // ---------------------------------------------------------------- tess-sphere
