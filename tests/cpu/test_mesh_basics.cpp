@@ -2,11 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include "abinitio/MeshBasics.h"
+#include "abinitio/MeshIO.h"
 
 using namespace abinitio;
 
@@ -307,6 +309,57 @@ TEST(MeshBasics, FaceCreasesGiveTwoNormalsAlongTheUpperLip) {
         for (size_t j = 0; j < before; j++)
             if (points[j] == points[i] && dot(normals[i], normals[j]) < 0.999f) sharp++;
     EXPECT_EQ(sharp, int(points.size() - before));
+}
+
+// A two-triangle strip bent along its shared edge (points 2 and 3), whose two sides have different
+// uvs there, as a texture seam does: the reader keeps the split vertices, and the normals averaged
+// per position agree on both sides of the seam (per vertex, each side had only its own facet).
+TEST(MeshBasics, SeamVerticesGetOneNormalPerPosition) {
+    std::string file = (std::filesystem::temp_directory_path() / "abinitio-seam-strip.obj").string();
+    std::ofstream(file) << "v -1 0 0\nv 0 0 1\nv 0 1 1\nv 1 1 0\n"
+                           "vt 0 0\nvt .5 0\nvt .5 1\nvt .6 0\nvt 1 1\nvt .6 1\n"
+                           "f 1/1 2/2 3/3\nf 2/4 4/5 3/6\n";
+    std::vector<vec3> points, normals;
+    std::vector<vec2> uvs;
+    std::vector<int3> triangles;
+    std::string error;
+    ASSERT_TRUE(ReadAsciiObj(file, points, triangles, nullptr, &uvs, &error)) << error;
+    std::filesystem::remove(file);
+    ASSERT_EQ(points.size(), 6u) << "one vertex per (position, uv)";
+    ASSERT_EQ(triangles.size(), 2u);
+    // the copies of each seam point: same position, different uv
+    std::vector<std::pair<int, int>> seam;
+    for (int i = 0; i < 6; i++)
+        for (int j = i + 1; j < 6; j++)
+            if (points[i] == points[j]) {
+                EXPECT_NE(uvs[i], uvs[j]);
+                seam.push_back({i, j});
+            }
+    ASSERT_EQ(seam.size(), 2u);
+    SetVertexNormalsByPosition(points, triangles, normals);
+    ASSERT_EQ(normals.size(), points.size());
+    float s = 1 / std::sqrt(2.f);
+    for (auto [i, j] : seam) {
+        EXPECT_EQ(normals[i], normals[j]) << "seam vertices " << i << " and " << j;
+        ExpectNear(normals[i], vec3(0, 0, 1));  // the average of the two facets
+    }
+    for (int i = 0; i < 6; i++)
+        if (points[i].x != 0) ExpectNear(normals[i], vec3(points[i].x < 0 ? -s : s, 0, s));
+    // SetVertexNormals keeps duplicates apart (creases need that): each side its own facet
+    SetVertexNormals(points, triangles, normals);
+    EXPECT_LT(dot(normals[seam[0].first], normals[seam[0].second]), .01f);
+}
+
+// Positions are compared exactly, except that -0 and +0 are one position.
+TEST(MeshBasics, NormalsByPositionJoinOnlyEqualPoints) {
+    std::vector<vec3> points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-0.f, 0, 0}, {0, 1e-6f, 1}, {1, 0, 0}};
+    std::vector<int3> triangles = {{0, 1, 2}, {3, 4, 5}};
+    std::vector<vec3> normals;
+    SetVertexNormalsByPosition(points, triangles, normals);
+    EXPECT_EQ(normals[0], normals[3]) << "-0 and +0";
+    EXPECT_EQ(normals[1], normals[5]);
+    ExpectNear(normals[2], vec3(0, 0, 1));  // (0, 1, 0) is not (0, 1e-6, 1)
+    EXPECT_GT(length(normals[0] - normals[2]), .1f);
 }
 
 TEST(MeshBasics, MalformedInputReportsTheLine) {

@@ -1,7 +1,7 @@
-// Chapter 15: the Mesh class and the mesh demo. Mesh: Spot reads as a closed genus-0 surface, bad files
-// are reported by name and leave a mesh that draws nothing, moves transfer the GL objects without
-// deleting them twice, the normal matrix keeps lighting right under non-uniform scale, culling
-// removes clockwise triangles, and the hierarchy composes transforms. Demo `mesh`: a cow of plausible
+// Chapter 15: the Mesh class and the mesh demo. Mesh: Spot reads as a closed genus-0 surface whose uv-seam
+// copies share one normal, bad files are reported by name and leave a mesh that draws nothing, moves transfer
+// the GL objects without deleting them twice, the normal matrix keeps lighting right under non-uniform scale,
+// culling removes clockwise triangles, and the hierarchy composes transforms. Demo `mesh`: a cow of plausible
 // size, faceted shading piecewise constant, the texture's colours, background through the culled cut,
 // and the Euler/genus text in the corner.
 #include <algorithm>
@@ -9,7 +9,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 
@@ -87,6 +89,35 @@ TEST_F(MeshTest, SpotIsAClosedGenusZeroSurfaceFittedIntoUnitSize) {
     EXPECT_NEAR(extent, 1, 1e-4);
     EXPECT_NE(mesh.Vao(), 0u);
     EXPECT_GT(Lit(Draw(mesh)), W * H / 10);
+}
+
+// Spot has no normals and its uv seams split its points: every copy of a point gets the same
+// normal, so the smooth cow shows no crease along a seam (sec 15.2: normals averaged per vertex).
+TEST_F(MeshTest, SpotSeamCopiesShareOneNormal) {
+    Mesh mesh;
+    std::string error;
+    ASSERT_TRUE(mesh.Read(SpotFile(), &error)) << error;
+    std::map<std::tuple<float, float, float>, std::vector<int>> copies;
+    for (int i = 0; i < int(mesh.points.size()); i++) {
+        vec3 p = mesh.points[i];
+        copies[{p.x, p.y, p.z}].push_back(i);
+    }
+    int seamPoints = 0, split = 0;
+    for (const auto &[p, ids] : copies) {
+        if (ids.size() < 2) continue;
+        seamPoints++;
+        for (int i : ids) {
+            if (i != ids[0]) {
+                EXPECT_NE(mesh.uvs[i], mesh.uvs[ids[0]]) << "a copy only where the uv differs";
+            }
+            split += mesh.normals[i] != mesh.normals[ids[0]];
+        }
+    }
+    printf("spot: %zu points at %zu positions, %d on a seam\n", mesh.points.size(), copies.size(),
+           seamPoints);
+    EXPECT_GT(seamPoints, 50) << "spot's uv seams split its points";
+    EXPECT_EQ(split, 0) << "seam copies with a normal of their own";
+    Draw(mesh);
 }
 
 TEST_F(MeshTest, StlIsWeldedAndDrawnFaceted) {

@@ -2,11 +2,14 @@
 #include "abinitio/MeshBasics.h"
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cfloat>
 #include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <numeric>
 #include <set>
@@ -81,6 +84,34 @@ void SetVertexNormals(const std::vector<vec3> &points, const std::vector<int3> &
         for (int k = 0; k < 3; k++) normals[t[k]] = normals[t[k]] + a;
     }
     for (vec3 &v : normals) v = normalize(v);  // VecMat's normalize leaves a zero vector zero
+}
+
+// Area-weighted average of the surrounding triangle normals, per distinct position.
+void SetVertexNormalsByPosition(const std::vector<vec3> &points, const std::vector<int3> &triangles,
+                                std::vector<vec3> &normals) {
+    // the bits of each coordinate, +0 added so that -0 and +0 are one position
+    auto key = [](const vec3 &p) {
+        std::array<uint32_t, 3> k;
+        for (int i = 0; i < 3; i++) {
+            float f = p[i] + 0.0f;
+            std::memcpy(&k[i], &f, sizeof(f));
+        }
+        return k;
+    };
+    std::map<std::array<uint32_t, 3>, int> groupOf;
+    std::vector<int> group(points.size());
+    for (size_t i = 0; i < points.size(); i++)
+        group[i] = groupOf.emplace(key(points[i]), int(groupOf.size())).first->second;
+    std::vector<vec3> sums(groupOf.size(), vec3(0, 0, 0));
+    int n = int(points.size());
+    for (const int3 &t : triangles) {
+        if (t.i1 < 0 || t.i2 < 0 || t.i3 < 0 || t.i1 >= n || t.i2 >= n || t.i3 >= n) continue;
+        vec3 a = AreaNormal(points[t.i1], points[t.i2], points[t.i3]);
+        for (int k = 0; k < 3; k++) sums[group[t[k]]] = sums[group[t[k]]] + a;
+    }
+    for (vec3 &s : sums) s = normalize(s);
+    normals.resize(points.size());
+    for (size_t i = 0; i < points.size(); i++) normals[i] = sums[group[i]];
 }
 
 namespace {

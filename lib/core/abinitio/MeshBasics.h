@@ -18,6 +18,14 @@ vec3 TriangleNormal(const vec3 &p1, const vec3 &p2, const vec3 &p3);
 void SetVertexNormals(const std::vector<vec3> &points, const std::vector<int3> &triangles,
                       std::vector<vec3> &normals);
 
+// SetVertexNormals for a mesh whose points were split only for their attributes (an OBJ reader makes
+// one vertex per (position, uv) pair, so a texture seam duplicates its points): the triangle normals
+// are summed per distinct position (compared exactly, with -0 equal to +0) and every vertex at that
+// position gets the same unit normal. The seam then neither shades as a crease nor, when displaced
+// along the normals, opens a crack. Use SetVertexNormals where duplicates are meant as creases.
+void SetVertexNormalsByPosition(const std::vector<vec3> &points, const std::vector<int3> &triangles,
+                                std::vector<vec3> &normals);
+
 // Centres the bounding box on the origin and scales uniformly so the largest extent spans
 // [-scale, scale] (sec 10.2 "Scale and Offset"; sec 4.5 uses it for a 2D letter).
 void SetUnitSize(std::vector<vec3> &points, float scale = 1);

@@ -151,6 +151,9 @@ bool Mesh::Read(const std::string &filename, std::string *error, bool standardiz
     }
     if (tris.empty()) return Report(filename + ": no triangles", error), false;
     if (standardize) SetUnitSize(pts);
+    // the reader splits a point wherever its uv differs (a texture seam): smooth across it, or the
+    // seam shades as a crease and cracks open when displaced along the normals
+    if (nrms.size() != pts.size()) SetVertexNormalsByPosition(pts, tris, nrms);
     if (!Set(pts, tris, &nrms, &uv)) return Report(filename + ": bad triangle index", error), false;
     if (stl) style.faceted = true;  // an STL model's facets are its shape (sec 15.1)
     file = filename;

@@ -55,7 +55,8 @@ public:
 
     // Reads an .obj (points, triangles, normals and uvs if present) or .stl (ASCII or binary; identical
     // points welded, so it is indexed and drawn faceted via dFdx/dFdy, sec 15.1) file, computes vertex
-    // normals if the file has none, fits it into +/-1 if standardize (sec 10.2), and buffers it.
+    // normals if the file has none (averaged per position, so a texture seam stays smooth), fits it
+    // into +/-1 if standardize (sec 10.2), and buffers it.
     // On failure returns false with *error (or stderr when null) naming the file, and the mesh is left
     // exactly as it was (a fresh mesh stays empty and Display draws nothing).
     bool Read(const std::string &filename, std::string *error = nullptr, bool standardize = true);
