@@ -13,7 +13,7 @@ if(tinyobjloader_FOUND)
   target_link_libraries(cpu_tests PRIVATE tinyobjloader::tinyobjloader)
   target_compile_definitions(cpu_tests PRIVATE ABINITIO_HAVE_TINYOBJLOADER)
 endif()
-gtest_discover_tests(cpu_tests TEST_PREFIX "cpu." DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(cpu_tests TEST_PREFIX "cpu." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
 
 file(GLOB GL_TEST_SOURCES CONFIGURE_DEPENDS gl/*.cpp)
 add_executable(gl_tests ${GL_TEST_SOURCES})
@@ -23,7 +23,7 @@ target_compile_definitions(gl_tests PRIVATE ABINITIO_SOURCE_DIR="${CMAKE_SOURCE_
                            ABINITIO_TOOL="$<TARGET_FILE:abinitio>")
 add_dependencies(gl_tests abinitio)
 gtest_discover_tests(gl_tests TEST_PREFIX "gl." DISCOVERY_TIMEOUT 120
-                     PROPERTIES ENVIRONMENT "ABINITIO_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output")
+                     PROPERTIES LABELS gl ENVIRONMENT "ABINITIO_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output")
 
 # The book's printed library calls, one file per chapter, compiled as printed (tests/book/).
 file(GLOB BOOK_TEST_SOURCES CONFIGURE_DEPENDS book/*.cpp)
