@@ -18,20 +18,10 @@ inline const vec3 arcballArcColor(1, .8f, 0);
 inline void DrawArcballArc(const Arcball &arcball, int width, int height) {
     if (!arcball.Dragging()) return;
     UseDrawShader(ScreenMode(), width, height);
-    vec2 c = arcball.center;
-    float r = arcball.radius;
-    vec3 v1 = arcball.BallV(arcball.mouseDown), v2 = arcball.BallV(arcball.mouseMove);
-    std::vector<vec2> arc;
-    for (int i = 0; i <= 32; i++) {
-        float s = i / 32.f;
-        vec3 v = (1 - s) * v1 + s * v2;
-        float len = length(v);
-        if (len > 1e-6f) v = v / len;  // opposite vectors: the midpoint stays at the centre
-        arc.push_back(c + r * vec2(v.x, v.y));
-    }
+    std::vector<vec2> arc = arcball.DragArc(32);
     LineStrip(arc, arcballArcColor, 1, 3);
-    Disk(c + r * vec2(v1.x, v1.y), 10, arcballArcColor);
-    Disk(c + r * vec2(v2.x, v2.y), 10, arcballArcColor, 1, true);
+    Disk(arc.front(), 10, arcballArcColor);
+    Disk(arc.back(), 10, arcballArcColor, 1, true);
 }
 
 }  // namespace abinitio

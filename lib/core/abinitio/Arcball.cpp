@@ -77,4 +77,19 @@ mat4 Arcball::Rotation() const {
     return q.Normalize().GetMatrix();
 }
 
+// Interpolates the two ball vectors and puts each back on the ball (the midpoint of opposite vectors
+// stays at the centre).
+std::vector<vec2> Arcball::DragArc(int segments) const {
+    vec3 v1 = BallV(mouseDown), v2 = BallV(mouseMove);
+    std::vector<vec2> arc;
+    for (int i = 0; i <= segments; i++) {
+        float s = float(i) / segments;
+        vec3 v = (1 - s) * v1 + s * v2;
+        float len = length(v);
+        if (len > 1e-6f) v = v / len;
+        arc.push_back(center + radius * vec2(v.x, v.y));
+    }
+    return arc;
+}
+
 }  // namespace abinitio

@@ -5,6 +5,7 @@
 // MouseOverCenter, MouseInSphere, a Drag whose result is also the drag's quaternion, and Draw(fullview)
 // (the one member that needs OpenGL: it is defined in lib/gl, ArcballDraw.cpp).
 #pragma once
+#include <vector>
 
 #include "abinitio/Quaternion.h"
 #include "abinitio/VecMat.h"
@@ -36,6 +37,9 @@ public:
     void SetCenter(vec2 pixelCenter, float pixelRadius);
     // Unit vector from the ball's centre to the point under mouse: on the sphere inside, on the rim outside.
     vec3 BallV(vec2 mouse) const;
+    // The drag's arc on the ball seen from the front: segments + 1 points (pixels) from the ball
+    // vector under mouseDown to the one under mouseMove; what Draw and the demos draw.
+    std::vector<vec2> DragArc(int segments) const;
     // Starts a drag at (x, y); `start` is the matrix whose rotation the drag will modify.
     void Down(float x, float y, const mat4 &start);
     // The book's form: starts a drag from *m (identity if m is null).

@@ -13,18 +13,7 @@ void Arcball::Draw(const mat4 &) const {
     if (radius <= 0) return;
     const vec3 red(1, 0, 0);
     UseDrawShader(ScreenMode());
-    vec3 v1 = BallV(mouseDown), v2 = BallV(mouseMove);
-    if (length(mouseDown - mouseMove) > 2) {
-        vec3 s1;
-        for (int i = 0; i < 24; i++) {
-            vec3 mid = v1 + (float(i) / 23) * (v2 - v1);
-            if (length(mid) < 1e-6f) continue;  // opposite vectors: no arc through the centre
-            vec3 v = radius * normalize(mid);
-            vec3 s2(center.x + v.x, center.y + v.y, 0);
-            if (i > 0) Line(s1, s2, 2, red);
-            s1 = s2;
-        }
-    }
+    if (length(mouseDown - mouseMove) > 2) LineStrip(DragArc(23), red, 1, 2);
     vec3 p1(center.x + radius, center.y, 0);
     for (int i = 1; i <= 36; i++) {
         float a = 2 * 3.14159265f * (float(i) / 36);
