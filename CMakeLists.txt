@@ -18,54 +18,67 @@ find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 
 include(cmake/EmbedText.cmake)
 
-# --- library: core (pure C++, no OpenGL) and gl (everything that needs a context) ---
+# --- the library, in three layers: core (pure C++, no OpenGL), gl (the book's GL library: needs a
+# current context, never opens one) and app (the only layer with GLFW and EGL: windows, the headless
+# context, the demo loop and the tool's commands) ---
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS lib/core/abinitio/*.cpp)
 add_library(abinitio_core STATIC ${CORE_SOURCES})
 target_include_directories(abinitio_core PUBLIC lib/core)
 target_include_directories(abinitio_core PRIVATE ${STB_INCLUDE_DIR})
 
-file(GLOB GL_SOURCES CONFIGURE_DEPENDS lib/gl/abinitio/*.cpp lib/book/*.cpp)
+file(GLOB GL_SOURCES CONFIGURE_DEPENDS lib/gl/abinitio/*.cpp)
 add_library(abinitio_gl STATIC ${GL_SOURCES})
 target_include_directories(abinitio_gl PUBLIC lib/gl)
-# The book-style headers (GLXtras.h, VecMat.h, glad.h, ...): the book's printed code compiles
-# unchanged through them, without the abinitio:: prefix.
-target_include_directories(abinitio_gl PUBLIC lib/book)
-target_link_libraries(abinitio_gl PUBLIC abinitio_core PkgConfig::EPOXY PkgConfig::GLFW PkgConfig::EGL
-                      PkgConfig::FREETYPE)
-target_compile_definitions(abinitio_gl PUBLIC GLFW_INCLUDE_NONE)
+target_link_libraries(abinitio_gl PUBLIC abinitio_core PkgConfig::EPOXY PkgConfig::FREETYPE)
 target_include_directories(abinitio_gl PRIVATE ${STB_INCLUDE_DIR})
 
-# --- demos: one file each, self-registering; an OBJECT library so no registration is dropped ---
-file(GLOB DEMO_SOURCES CONFIGURE_DEPENDS demos/*.cpp)
+file(GLOB APP_SOURCES CONFIGURE_DEPENDS lib/app/abinitio/*.cpp lib/book/*.cpp)
+add_library(abinitio_app STATIC ${APP_SOURCES})
+target_include_directories(abinitio_app PUBLIC lib/app)
+# The book-style headers (GLXtras.h, VecMat.h, glad.h, ...): the book's printed code compiles
+# unchanged through them, without the abinitio:: prefix. They sit on the app layer because the
+# book's programs are GLFW programs.
+target_include_directories(abinitio_app PUBLIC lib/book)
+target_link_libraries(abinitio_app PUBLIC abinitio_gl PkgConfig::GLFW PkgConfig::EGL)
+target_compile_definitions(abinitio_app PUBLIC GLFW_INCLUDE_NONE)
+target_include_directories(abinitio_app PRIVATE ${STB_INCLUDE_DIR})  # stb_easy_font (DebugText)
+
+# --- demos: one file each, self-registering; an OBJECT library so no registration is dropped. The
+# kit (demos/kit/, namespace abinitio::kit) holds what several demos share ---
+add_library(abinitio_kit INTERFACE)
+target_include_directories(abinitio_kit INTERFACE demos)
+target_link_libraries(abinitio_kit INTERFACE abinitio_gl)
+
+file(GLOB DEMO_SOURCES CONFIGURE_DEPENDS demos/ch*.cpp)
 file(GLOB DEMO_SHADERS CONFIGURE_DEPENDS demos/shaders/*.glsl)
 file(GLOB DEMO_DATA CONFIGURE_DEPENDS demos/data/*.txt)
 embed_text_files(EMBEDDED_SOURCES ${DEMO_SHADERS} ${DEMO_DATA})
 add_library(abinitio_demos OBJECT ${DEMO_SOURCES} ${EMBEDDED_SOURCES})
-target_link_libraries(abinitio_demos PUBLIC abinitio_gl)
+target_link_libraries(abinitio_demos PUBLIC abinitio_app abinitio_kit)
 target_compile_definitions(abinitio_demos PRIVATE ABINITIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # --- the tool ---
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS tool/*.cpp)
 add_executable(abinitio ${TOOL_SOURCES})
-target_link_libraries(abinitio PRIVATE abinitio_demos abinitio_gl)
+target_link_libraries(abinitio PRIVATE abinitio_demos abinitio_app)
 
 # --- `abinitio new`: the demos' sources, helpers, shaders, data and the project templates compiled
 # into the tool (not the library), so a student's project starts from them without this repository ---
-file(GLOB DEMO_COMMON CONFIGURE_DEPENDS demos/common/*.h)
+file(GLOB DEMO_KIT CONFIGURE_DEPENDS demos/kit/*.h)
 file(GLOB NEW_TEMPLATES CONFIGURE_DEPENDS tool/templates/*)
 abinitio_embed_text_files(NEW_DEMO_FILES NAME_PREFIX "source/demos/" ${DEMO_SOURCES})
-abinitio_embed_text_files(NEW_COMMON_FILES NAME_PREFIX "source/demos/common/" ${DEMO_COMMON})
+abinitio_embed_text_files(NEW_KIT_FILES NAME_PREFIX "source/demos/kit/" ${DEMO_KIT})
 abinitio_embed_text_files(NEW_SHADER_FILES NAME_PREFIX "source/demos/shaders/" ${DEMO_SHADERS})
 abinitio_embed_text_files(NEW_DATA_FILES NAME_PREFIX "source/demos/data/" ${DEMO_DATA})
 abinitio_embed_text_files(NEW_TEMPLATE_FILES NAME_PREFIX "template/" ${NEW_TEMPLATES})
 set(NEW_INDEX "")  # the embedded sources' names, one a line, for `new` to search
-foreach(file ${DEMO_SOURCES} ${DEMO_COMMON} ${DEMO_SHADERS} ${DEMO_DATA})
+foreach(file ${DEMO_SOURCES} ${DEMO_KIT} ${DEMO_SHADERS} ${DEMO_DATA})
   file(RELATIVE_PATH name ${CMAKE_SOURCE_DIR} ${file})
   string(APPEND NEW_INDEX "${name}\n")
 endforeach()
 file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/new/index.txt CONTENT "${NEW_INDEX}")
 abinitio_embed_text_files(NEW_INDEX_FILE NAME_PREFIX "source/" ${CMAKE_BINARY_DIR}/new/index.txt)
-target_sources(abinitio PRIVATE ${NEW_DEMO_FILES} ${NEW_COMMON_FILES} ${NEW_SHADER_FILES} ${NEW_DATA_FILES}
+target_sources(abinitio PRIVATE ${NEW_DEMO_FILES} ${NEW_KIT_FILES} ${NEW_SHADER_FILES} ${NEW_DATA_FILES}
                ${NEW_TEMPLATE_FILES} ${NEW_INDEX_FILE})
 
 # --- the book's complete programs, as printed (book/programs/) ---

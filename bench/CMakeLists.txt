@@ -15,6 +15,5 @@ endif()
 file(GLOB BENCH_GL_SOURCES CONFIGURE_DEPENDS gl/*.cpp)
 if(BENCH_GL_SOURCES)
   add_executable(bench_gl ${BENCH_GL_SOURCES})
-  target_link_libraries(bench_gl PRIVATE abinitio_demos abinitio_gl benchmark::benchmark_main)
-  target_include_directories(bench_gl PRIVATE ${CMAKE_SOURCE_DIR}/demos)  # common/Cube.h, for the bare loop
+  target_link_libraries(bench_gl PRIVATE abinitio_demos abinitio_app benchmark::benchmark_main)
 endif()

@@ -7,19 +7,20 @@ include(CMakePackageConfigHelpers)
 set(ABINITIO_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/abinitio)
 set(ABINITIO_DATADIR ${CMAKE_INSTALL_DATADIR}/abinitio)
 
-# In this repository the targets keep their names; outside they are abinitio::core, abinitio::gl and
-# the umbrella abinitio::abinitio. The 47 demos (abinitio_demos) stay out: a student's program has
+# In this repository the targets keep their names; outside they are abinitio::core, abinitio::gl,
+# abinitio::app and the umbrella abinitio::abinitio. The 47 demos (abinitio_demos) stay out: a student's program has
 # only its own.
 set_target_properties(abinitio_core PROPERTIES EXPORT_NAME core)
 set_target_properties(abinitio_gl PROPERTIES EXPORT_NAME gl)
+set_target_properties(abinitio_app PROPERTIES EXPORT_NAME app)
 add_library(abinitio_package INTERFACE)
 set_target_properties(abinitio_package PROPERTIES EXPORT_NAME abinitio)
-target_link_libraries(abinitio_package INTERFACE abinitio_gl)
+target_link_libraries(abinitio_package INTERFACE abinitio_app)
 
 # The include folders set above name the source tree; inside the build they stay, installed they are
 # PREFIX/include (abinitio/X.h) and PREFIX/include/abinitio/book (the book-style GLXtras.h, glad.h,
 # ...: kept off the top of include/, where glad.h or glfw3.h would clash with other packages).
-foreach(target abinitio_core abinitio_gl)
+foreach(target abinitio_core abinitio_gl abinitio_app)
   get_target_property(dirs ${target} INTERFACE_INCLUDE_DIRECTORIES)
   set(wrapped)
   foreach(dir ${dirs})
@@ -45,10 +46,10 @@ if(NOT EXISTS ${CMAKE_BINARY_DIR}/share/abinitio)
 endif()
 
 # --- what is installed ---
-install(TARGETS abinitio_core abinitio_gl abinitio_package EXPORT abinitioTargets
+install(TARGETS abinitio_core abinitio_gl abinitio_app abinitio_package EXPORT abinitioTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS abinitio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY lib/core/abinitio/ lib/gl/abinitio/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/abinitio
+install(DIRECTORY lib/core/abinitio/ lib/gl/abinitio/ lib/app/abinitio/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/abinitio
         FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY lib/book/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/abinitio/book FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY assets/ DESTINATION ${ABINITIO_DATADIR})

@@ -43,8 +43,6 @@ const char *pixelShader = R"(
     }
 )";
 
-}  // namespace
-
 class Chessboard : public Demo {
 public:
     bool Init() override {
@@ -54,7 +52,7 @@ public:
         return true;
     }
     void Display(double) override {
-        int mode = Variant() == "checker" ? 1 : Variant() == "circles" ? 2 : Variant() == "gradient" ? 3 : 0;
+        int mode = VariantIs("checker") ? 1 : VariantIs("circles") ? 2 : VariantIs("gradient") ? 3 : 0;
         glUseProgram(program);
         SetUniform(program, "windowWidth", float(Width()));
         SetUniform(program, "windowHeight", float(Height()));
@@ -76,3 +74,5 @@ ABINITIO_DEMO(Chessboard, {.id = "chessboard",
                            .variants = {{"checker", "bonus 1: upper half black and red"},
                                         {"circles", "bonus 2: a circular pattern"},
                                         {"gradient", "bonus 3: colour from x+y mapped into [0,1]"}}});
+
+}  // namespace

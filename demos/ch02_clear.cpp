@@ -25,8 +25,6 @@ const char *pixelShader = R"(
     }
 )";
 
-}  // namespace
-
 class Clear : public Demo {
 public:
     bool Init() override {
@@ -53,3 +51,5 @@ private:
 
 ABINITIO_DEMO(Clear,
               {.id = "clear", .chapter = 2, .section = "2.3", .title = "Clearing the screen with shaders"});
+
+}  // namespace

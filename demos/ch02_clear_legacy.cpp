@@ -6,6 +6,8 @@
 
 using namespace abinitio;
 
+namespace {
+
 class ClearLegacy : public Demo {
 public:
     bool Init() override {
@@ -32,3 +34,5 @@ ABINITIO_DEMO(ClearLegacy, {.id = "clear-legacy",
                             .section = "2.2",
                             .title = "Clearing the screen, OpenGL 1 (glBegin/glEnd)",
                             .profile = Profile::Compatibility});
+
+}  // namespace

@@ -9,6 +9,8 @@
 
 using namespace abinitio;
 
+namespace {
+
 class Info : public Demo {
 public:
     bool Init() override {
@@ -44,3 +46,5 @@ ABINITIO_DEMO(Info, {.id = "info",
                      .section = "2.4",
                      .title = "VersionGL: the driver's versions and limits",
                      .machineDependent = true});
+
+}  // namespace

@@ -40,8 +40,6 @@ const vec4 spheres[3] = {vec4(-1.6f, -1.3f, 0.9f, 0.55f), vec4(0, -1.0f, 0.8f, 0
                          vec4(1.6f, -1.6f, 0.7f, 0.45f)};
 const float floorY = -3, bounceHeight = 2.3f, bouncePeriod = 1.3f;  // seconds from floor to floor
 
-}  // namespace
-
 class RayTrace : public Demo {
 public:
     // Builds the program from raytrace.glsl (the file when run from the source tree, else the embedded copy).
@@ -66,7 +64,7 @@ public:
         SetUniform(program, "windowHeight", float(Height()));
         SetUniform4v(program, "planes", 6, &planes[0].x);
         SetUniform(program, "light", light);
-        SetUniform(program, "mode", Variant() == "mirrors" ? 1 : Variant() == "glass" ? 2 : 0);
+        SetUniform(program, "mode", VariantIs("mirrors") ? 1 : VariantIs("glass") ? 2 : 0);
         vec4 moved[3];
         MoveSpheres(time, moved);
         SetUniform4v(program, "spheres", 3, &moved[0].x);
@@ -87,7 +85,7 @@ private:
             vec3 xq = vec3(q.x * c - q.z * s, q.y, q.x * s + q.z * c) + com;
             moved[i] = vec4(xq.x, xq.y, xq.z, spheres[i].w);
         }
-        if (Variant() == "bounce") {
+        if (VariantIs("bounce")) {
             // A parabola in each period, as under gravity: it leaves the floor, rises, falls back.
             double u = std::fmod(time, bouncePeriod) / bouncePeriod;
             float r = spheres[1].w;
@@ -109,3 +107,5 @@ ABINITIO_DEMO(RayTrace,
                             {"glass", "exercise 2: the middle sphere is glass and refracts"},
                             {"bounce", "exercise 3: the middle sphere bounces instead of orbiting"}},
                .animates = true});
+
+}  // namespace

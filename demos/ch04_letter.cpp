@@ -1,5 +1,5 @@
 // ch04_letter.cpp — Exercise: A Colorful Letter (book sections 4.4-4.5, figure 4-4)
-// A capital F of 10 vertices and 8 triangles (demos/common/Letter.h), each vertex its own colour,
+// A capital F of 10 vertices and 8 triangles (demos/kit/Letter.h), each vertex its own colour,
 // made unit size by SetUnitSize and drawn on white with glDrawElements from an element buffer.
 // Triangle edges meet only at vertices, so the interpolated colours have no seams.
 // Variants (Tab): interleaved — bonus 1, one array of struct Vertex {point, color}, the same
@@ -7,9 +7,10 @@
 // odd ones colourful.
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
-#include "common/Letter.h"
+#include "kit/Letter.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 
@@ -41,8 +42,6 @@ struct Vertex {
     vec2 point;
     vec3 color;
 };
-
-}  // namespace
 
 class ColorfulLetter : public Demo {
 public:
@@ -77,8 +76,8 @@ public:
         glClearColor(1, 1, 1, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glUseProgram(program);
-        (Variant() == "interleaved" ? interleavedVao : contiguousVao).Bind();
-        if (Variant() == "alternate") {
+        (VariantIs("interleaved") ? interleavedVao : contiguousVao).Bind();
+        if (VariantIs("alternate")) {
             for (int i = 0; i < letter::nTriangles; i++) {
                 SetUniform(program, "flatShade", i % 2 == 0);
                 glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_INT, reinterpret_cast<void *>(i * sizeof(int3)));
@@ -103,3 +102,5 @@ ABINITIO_DEMO(ColorfulLetter,
                .keys = "Tab: next variant",
                .variants = {{"interleaved", "bonus 1: interleaved struct Vertex attributes"},
                             {"alternate", "bonus 2: alternate triangles flat and colourful"}}});
+
+}  // namespace

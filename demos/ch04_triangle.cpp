@@ -32,8 +32,6 @@ const char *pixelShader = R"(
     }
 )";
 
-}  // namespace
-
 class ColorfulTriangle : public Demo {
 public:
     // Builds the program and one buffer holding the points followed by the colours.
@@ -70,3 +68,5 @@ ABINITIO_DEMO(ColorfulTriangle, {.id = "triangle",
                                  .title = "A colorful triangle",
                                  .keys = "",
                                  .variants = {}});
+
+}  // namespace

@@ -11,9 +11,10 @@
 
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
-#include "common/Letter.h"
+#include "kit/Letter.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 
@@ -49,8 +50,6 @@ const float defaultDegPerSec = 30;
 // Letter size: its farthest corner (from the centre) stays inside the window as it turns.
 const float letterScale = .7f;
 
-}  // namespace
-
 class RotateLetter : public Demo {
 public:
     // Builds the program and the letter's vertex and element buffers.
@@ -78,7 +77,7 @@ public:
         vao.Bind();
         float radAng = float(Degrees(time) * M_PI / 180);
         int nIndices = 3 * letter::nTriangles;
-        if (Variant() == "multi") {
+        if (VariantIs("multi")) {
             // Half-size letters in the four quadrants; each turns about its own centre.
             const vec2 centers[] = {{-.5f, .5f}, {.5f, .5f}, {-.5f, -.5f}, {.5f, -.5f}};
             SetUniform(program, "scale", .5f);
@@ -91,7 +90,7 @@ public:
             return;
         }
         // Bonus 1: the scale swings between 1 and 0.5 every 4 s, starting full size.
-        float scale = Variant() == "scale" ? float(.75 + .25 * std::cos(time * M_PI / 2)) : 1.f;
+        float scale = VariantIs("scale") ? float(.75 + .25 * std::cos(time * M_PI / 2)) : 1.f;
         SetUniform(program, "scale", scale);
         SetUniform(program, "center", vec2(0, 0));
         SetUniform(program, "radAng", radAng);
@@ -134,3 +133,5 @@ ABINITIO_DEMO(RotateLetter,
                .variants = {{"scale", "bonus 1: the letter also scales over time"},
                             {"multi", "bonus 4: several letters, each rotating about its centre"}},
                .animates = true});
+
+}  // namespace

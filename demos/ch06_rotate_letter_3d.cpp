@@ -10,9 +10,10 @@
 // letter up, and a vertical drag turns the side under the cursor the way the cursor goes.
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
-#include "common/Letter.h"
+#include "kit/Letter.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 
@@ -39,8 +40,6 @@ const char *pixelShader = R"(
 
 const float rotSpeed = .3f;  // degrees of rotation per pixel dragged
 const float rollSpeed = 10;  // degrees of roll per wheel notch
-
-}  // namespace
 
 class RotateLetter3D : public Demo {
 public:
@@ -115,3 +114,5 @@ ABINITIO_DEMO(RotateLetter3D, {.id = "rotate-letter-3d",
                                .title = "Rotate a letter in 3D with the mouse",
                                .keys = "drag: rotate about X and Y; shift-drag: move; wheel: roll about Z",
                                .variants = {}});
+
+}  // namespace

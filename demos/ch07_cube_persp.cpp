@@ -15,9 +15,10 @@
 #include "abinitio/Demo.h"
 #include "abinitio/Draw.h"
 #include "abinitio/GLObjects.h"
-#include "common/Cube.h"
+#include "kit/Cube.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 
@@ -41,8 +42,6 @@ const char *pixelShader = R"(
         pColor = vec4(vColor, 1);
     }
 )";
-
-}  // namespace
 
 class CubePersp : public Demo {
 public:
@@ -152,3 +151,5 @@ ABINITIO_DEMO(CubePersp,
                .title = "Cube in perspective: solid and outlined",
                .keys = "drag: rotate; shift-drag: move; wheel: dolly; F / shift-F: wider / narrower "
                        "field of view; S / shift-S: stretch / unstretch in z"});
+
+}  // namespace

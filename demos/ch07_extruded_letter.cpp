@@ -1,5 +1,5 @@
 // ch07_extruded_letter.cpp — Bonus 2 of exercise 7.6: the 2D letter extruded into a 3D solid
-// The colourful letter of chapter 4 (common/Letter.h) becomes a slab: a front face at z = +depth
+// The colourful letter of chapter 4 (kit/Letter.h) becomes a slab: a front face at z = +depth
 // and a back face at z = -depth, both from the letter's triangles (the back wound the other way),
 // and a side wall of two triangles along every outline edge — the edges that only one triangle
 // uses. The walls are ivory, the faces keep the letter's colours; each wall quad has its own
@@ -15,9 +15,10 @@
 
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
-#include "common/Letter.h"
+#include "kit/Letter.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 
@@ -67,8 +68,6 @@ std::vector<int2> OutlineEdges() {
         }
     return outline;
 }
-
-}  // namespace
 
 class ExtrudedLetter : public Demo {
 public:
@@ -172,3 +171,5 @@ ABINITIO_DEMO(ExtrudedLetter, {.id = "extruded-letter",
                                .section = "7.6",
                                .title = "Bonus 2: the letter extruded into 3D",
                                .keys = "drag: rotate; shift-drag: move; wheel: dolly"});
+
+}  // namespace

@@ -15,9 +15,10 @@
 #include "abinitio/Demo.h"
 #include "abinitio/Draw.h"
 #include "abinitio/GLObjects.h"
-#include "common/Cube.h"
+#include "kit/Cube.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 
@@ -41,8 +42,6 @@ const char *pixelShader = R"(
         pColor = vec4(vColor, 1);
     }
 )";
-
-}  // namespace
 
 class CubeCamera : public Demo {
 public:
@@ -140,3 +139,5 @@ ABINITIO_DEMO(CubeCamera, {.id = "cube-camera",
                            .keys = "drag: rotate (arcball, level horizon); shift-drag: move; wheel: dolly; "
                                    "shift-wheel: roll; F / shift-F: wider / narrower field of view; "
                                    "S / shift-S: stretch / unstretch in z"});
+
+}  // namespace

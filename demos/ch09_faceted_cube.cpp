@@ -20,9 +20,10 @@
 #include "abinitio/Camera.h"
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
-#include "common/Cube.h"
+#include "kit/Cube.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 
@@ -73,7 +74,7 @@ GLuint BuildProgram(const char *interpolation) {
     return LinkProgramViaCode(&v, &p);
 }
 
-// The faceted vertices (common/Cube.h); for the flat variant each face's first vertex, the
+// The faceted vertices (kit/Cube.h); for the flat variant each face's first vertex, the
 // provoking one of both its triangles, takes the face's first corner colour that is not black.
 std::vector<cube::Vertex> Vertices(bool flat) {
     std::vector<cube::Vertex> vertices = cube::FacetedVertices();
@@ -86,8 +87,6 @@ std::vector<cube::Vertex> Vertices(bool flat) {
                 }
     return vertices;
 }
-
-}  // namespace
 
 class FacetedCube : public Demo {
 public:
@@ -139,7 +138,7 @@ public:
         glViewport(0, 0, halfWidth, Height());  // left half: the original colourful cube, unlit
         draw(smooth, true, false);
         glViewport(halfWidth, 0, halfWidth, Height());  // right half: faceted, lit
-        draw(Variant() == "flat" ? flat : smooth, Variant() != "one-colour", true);
+        draw(VariantIs("flat") ? flat : smooth, !VariantIs("one-colour"), true);
         glViewport(0, 0, Width(), Height());
     }
 
@@ -194,3 +193,5 @@ ABINITIO_DEMO(FacetedCube,
                        "S / shift-S: stretch / unstretch in z; Tab: variants",
                .variants = {{"flat", "bonus 2: the right cube flat-shaded, one colour per face"},
                             {"one-colour", "bonus 2: the right cube faceted in one colour"}}});
+
+}  // namespace

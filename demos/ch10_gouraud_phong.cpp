@@ -95,8 +95,6 @@ void UVSphere(int slices, int stacks, std::vector<vec3> &points, std::vector<int
         }
 }
 
-}  // namespace
-
 class GouraudPhong : public Demo {
 public:
     bool Init() override {
@@ -183,3 +181,5 @@ ABINITIO_DEMO(GouraudPhong, {.id = "gouraud-phong",
                              .title = "Gouraud (left) vs Phong (right) shading, figure 10-5",
                              .keys = "drag: rotate both spheres; wheel: dolly; K: sharper highlight, "
                                      "shift-K: broader"});
+
+}  // namespace

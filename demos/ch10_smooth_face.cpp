@@ -70,8 +70,6 @@ void ReflectDuplicatingMidline(std::vector<vec3> &points, std::vector<int3> &tri
     }
 }
 
-}  // namespace
-
 class SmoothFace : public Demo {
 public:
     bool Init() override {
@@ -137,12 +135,12 @@ private:
             why = "face.txt " + why;  // ReadFaceData says which line and what is wrong
             return false;
         }
-        if (Variant() == "duplicated-midline")
+        if (VariantIs("duplicated-midline"))
             ReflectDuplicatingMidline(points, triangles);
         else
             ReflectHalf(points, triangles, 0, 1e-3f, &creases);  // also mirrors the crease edges
         SetUnitSize(points);
-        if (Variant() == "creases") SplitCreases(points, triangles, creases);
+        if (VariantIs("creases")) SplitCreases(points, triangles, creases);
         SetVertexNormals(points, triangles, normals);
         // One buffer: all points, then all normals (sec 10.2 "Changes to InitVertexBuffer").
         size_t sizePts = points.size() * sizeof(vec3);
@@ -170,3 +168,5 @@ ABINITIO_DEMO(SmoothFace,
                    {"creases", "challenging bonus: sharp creases along the upper lip and nose sides"},
                    {"duplicated-midline",
                     "figure 10-10: mid-line vertices duplicated by the reflection leave a crease"}}});
+
+}  // namespace

@@ -113,8 +113,6 @@ void MakeSphere(std::vector<vec3> &points, std::vector<vec3> &normals, std::vect
         }
 }
 
-}  // namespace
-
 class Lights : public Demo {
 public:
     bool Init() override {
@@ -139,13 +137,13 @@ public:
     // Each variant starts from its own lights, an unmoved view and no selection.
     void VariantChanged() override {
         lights.clear();
-        if (Variant() == "colored")
+        if (VariantIs("colored"))
             lights.assign(std::begin(kColoredLights), std::end(kColoredLights));
         else
             lights.push_back({kLightSource, vec3(1, 1, 1)});
         mover.Unset();
         picked = nullptr;
-        showMagnifier = Variant() == "magnifier";
+        showMagnifier = VariantIs("magnifier");
     }
     // The camera's aspect and arcball, and the magnifier sized to about a third of the window.
     void Resize(int width, int height) override {
@@ -181,7 +179,7 @@ public:
         glDrawElements(GL_TRIANGLES, GLsizei(3 * nTriangles), GL_UNSIGNED_INT, nullptr);
         glBindVertexArray(0);
         UseDrawShader(camera.fullview, Width(), Height());
-        if (Variant() == "normals") DrawNormals();
+        if (VariantIs("normals")) DrawNormals();
         // Each light as a disk at its 3-D position (depth-tested: the sphere can hide it); a ring
         // marks the selected one, which the wheel moves.
         for (const Light &l : lights) {
@@ -274,3 +272,5 @@ ABINITIO_DEMO(Lights, {.id = "lights",
                        .variants = {{"colored", "bonus: red, green and blue lights, each draggable"},
                                     {"normals", "sec 11.3: surface normals drawn as arrows (ArrowV)"},
                                     {"magnifier", "sec 11.4: the Magnifier shows enlarged pixels"}}});
+
+}  // namespace

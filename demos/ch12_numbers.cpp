@@ -5,7 +5,7 @@
 //     for (int n = 0; n < nPoints; n++) Number(points[n], camera.fullview, n, vec3(1, 0, 0), 12);
 // i.e. in red at 12 pixels, with the number's baseline starting at the vertex's projection. Number
 // draws from a texture of glyphs (Text.h's one atlas, ch. 17) rather than the book's image of digits.
-// Variant (Tab): cube — the 8 corners of the cube of chapters 7-9 (demos/common/Cube.h) numbered 0-7.
+// Variant (Tab): cube — the 8 corners of the cube of chapters 7-9 (demos/kit/Cube.h) numbered 0-7.
 // Keys: drag rotates, shift-drag moves, wheel dollies.
 #include <iterator>
 #include <set>
@@ -19,9 +19,12 @@
 #include "abinitio/Embedded.h"
 #include "abinitio/MeshBasics.h"
 #include "abinitio/Text.h"
-#include "common/Cube.h"
+#include "kit/Cube.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
+
+namespace {
 
 class Numbers : public Demo {
 public:
@@ -63,7 +66,7 @@ private:
         points.clear();
         edges.clear();
         std::vector<int3> triangles;
-        if (Variant() == "cube") {
+        if (VariantIs("cube")) {
             points.assign(std::begin(cube::points), std::end(cube::points));
             for (int f = 0; f < cube::nFaces; f++)
                 for (int k = 0; k < 4; k++) AddEdge(cube::faces[f][k], cube::faces[f][(k + 1) % 4]);
@@ -94,4 +97,6 @@ ABINITIO_DEMO(Numbers,
                .section = "12.7",
                .title = "Vertex indices drawn as numbers",
                .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; Tab: next variant",
-               .variants = {{"cube", "the cube's 8 corners numbered 0-7 (demos/common/Cube.h)"}}});
+               .variants = {{"cube", "the cube's 8 corners numbered 0-7 (demos/kit/Cube.h)"}}});
+
+}  // namespace

@@ -18,9 +18,10 @@
 #include "abinitio/Draw.h"
 #include "abinitio/GLObjects.h"
 #include "abinitio/Texture.h"
-#include "common/Cube.h"
+#include "kit/Cube.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 
@@ -93,8 +94,6 @@ vec2 FaceUv(const cube::Vertex &v) {
     return (st + vec2(1, 1)) * .5f;
 }
 
-}  // namespace
-
 class TexturedCube : public Demo {
 public:
     // Builds the program, the 24 textured vertices and the photo texture on unit 0.
@@ -131,8 +130,8 @@ public:
         SetUniform(program, "persp", camera.persp);
         SetUniform3v(program, "lightPos", 3, &lightPositions[0].x);
         SetUniform3v(program, "lightColor", 3, &lightColors[0].x);
-        SetUniform(program, "useTexture", Variant() != "highlights");
-        SetUniform(program, "highlights", Variant() != "texture");
+        SetUniform(program, "useTexture", !VariantIs("highlights"));
+        SetUniform(program, "highlights", !VariantIs("texture"));
         vao.Bind();
         glDrawElements(GL_TRIANGLES, 3 * 2 * cube::nFaces, GL_UNSIGNED_INT, nullptr);
         glBindVertexArray(0);
@@ -169,3 +168,5 @@ ABINITIO_DEMO(TexturedCube,
                .variants = {
                    {"highlights", "figure 12-8 left: coloured highlights on a white cube, no texture"},
                    {"texture", "figure 12-8 middle: texture and diffuse light, no highlights"}}});
+
+}  // namespace

@@ -70,8 +70,6 @@ const char *pixelShader = R"(
     }
 )";
 
-}  // namespace
-
 class TexturedFace : public Demo {
 public:
     // Builds the program, the face mesh with its uvs, and both textures (unit 0).
@@ -100,7 +98,7 @@ public:
         SetUniform(program, "textureTransform", t);
         SetUniform(program, "modelview", back ? camera.modelview * RotateY(180) : camera.modelview);
         SetUniform(program, "persp", camera.persp);
-        SetUniform(program, "oneSided", Variant() == "one-sided");
+        SetUniform(program, "oneSided", VariantIs("one-sided"));
         SetUniform(program, "lit", lit);
         vao.Bind();
         glDrawElements(GL_TRIANGLES, GLsizei(3 * nTriangles), GL_UNSIGNED_INT, nullptr);
@@ -189,3 +187,5 @@ ABINITIO_DEMO(TexturedFace,
                        "UV test image; U: lighting on/off; B: turn the face around; drag: rotate; "
                        "shift-drag: move; wheel: dolly; Tab: next variant",
                .variants = {{"one-sided", "texture on the front only; the back is plain (sec. 12.4)"}}});
+
+}  // namespace

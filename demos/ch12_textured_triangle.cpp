@@ -58,8 +58,6 @@ const vec3 movedPoints[] = {{-.4f, -.5f, 0}, {.5f, .8f, 0}, {.6f, -.5f, 0}};
 const vec2 bookUvs[] = {{0, 0}, {0, 1}, {1, 1}};
 const vec2 changedUvs[] = {{0, 1}, {1, 1}, {1, 0}};
 
-}  // namespace
-
 class TexturedTriangle : public Demo {
 public:
     // Builds the program, reads both images onto texture unit 0 and fills the vertex buffer.
@@ -77,8 +75,8 @@ public:
     }
     // Each variant has its own points or uvs: one buffer, points then uvs (sec. 12.4 InitVertexBuffer).
     void VariantChanged() override {
-        const vec3 *points = Variant() == "changed-shape" ? movedPoints : bookPoints;
-        const vec2 *uvs = Variant() == "changed-uvs" ? changedUvs : bookUvs;
+        const vec3 *points = VariantIs("changed-shape") ? movedPoints : bookPoints;
+        const vec2 *uvs = VariantIs("changed-uvs") ? changedUvs : bookUvs;
         size_t sizePts = sizeof(bookPoints), sizeUvs = sizeof(bookUvs);
         vao.Create();
         vertices.Create(GL_ARRAY_BUFFER, nullptr, sizePts + sizeUvs);
@@ -139,3 +137,5 @@ ABINITIO_DEMO(TexturedTriangle,
                .variants = {
                    {"changed-uvs", "figure 12-2: uvs {0,1}, {1,1}, {1,0} show the other half, turned"},
                    {"changed-shape", "figure 12-3: the top corner moved; the texture stretches with it"}}});
+
+}  // namespace

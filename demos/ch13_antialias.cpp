@@ -33,10 +33,11 @@
 #include "abinitio/Magnifier.h"
 #include "abinitio/Text.h"
 #include "abinitio/Texture.h"
-#include "common/Cube.h"
-#include "common/Letter.h"
+#include "kit/Cube.h"
+#include "kit/Letter.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 
@@ -167,8 +168,6 @@ struct Target {
     }
 };
 
-}  // namespace
-
 class Antialias : public Demo {
 public:
     bool Init() override {
@@ -210,13 +209,13 @@ public:
             m->displaySize = int2(side, side);
         }
         magnifierY = margin;
-        magLeft.srcLoc = Variant() == "lines" ? CubeEdgePoint() : StemEdgePoint();
+        magLeft.srcLoc = VariantIs("lines") ? CubeEdgePoint() : StemEdgePoint();
         magRight.srcLoc = magLeft.srcLoc + int2(half, 0);
     }
     // Only the mipmap floors move with time; the line and letter comparisons hold still.
-    bool Animating() const override { return Variant() == "mipmap"; }
+    bool Animating() const override { return VariantIs("mipmap"); }
     void Display(double time) override {
-        if (Variant() == "mipmap") {
+        if (VariantIs("mipmap")) {
             DisplayFloors(time);
             return;
         }
@@ -227,7 +226,7 @@ public:
             glClearColor(kBackground.x, kBackground.y, kBackground.z, 1);
             glClear(GL_COLOR_BUFFER_BIT);
             bool right = t == &smooth;
-            if (Variant() == "lines")
+            if (VariantIs("lines"))
                 DrawCube(right && !rightMultisampled);
             else
                 DrawLetter();
@@ -248,7 +247,7 @@ public:
     // Picks a magnifier's source window (both move together, a half-window apart).
     void MouseButton(float x, float y, int, bool down, int) override {
         dragging = nullptr;
-        if (!down || !showMagnifiers || Variant() == "mipmap") return;
+        if (!down || !showMagnifiers || VariantIs("mipmap")) return;
         for (Magnifier *m : {&magLeft, &magRight})
             if (m->Hit(x, y)) {
                 dragging = m;
@@ -433,7 +432,7 @@ private:
         float size = std::clamp(Height() / 28.f, 7.f, 14.f), y = Height() - size - 2;
         vec3 c(1, 1, .8f);
         int half = aliased.width;
-        bool lines = Variant() == "lines";
+        bool lines = VariantIs("lines");
         RenderText(4, y, c, size, lines ? "aliased lines" : "1 sample: aliased");
         if (lines && !rightMultisampled) {
             RenderText(half + 4, y, c, size, "GL_LINE_SMOOTH + blend");
@@ -497,3 +496,5 @@ ABINITIO_DEMO(Antialias,
                .variants = {{"lines", "sec 13.3: aliased vs coverage-blended (GL_LINE_SMOOTH) lines"},
                             {"mipmap", "sec 13.4-13.7: nearest, linear and mipmapped texture"}},
                .animates = true});
+
+}  // namespace

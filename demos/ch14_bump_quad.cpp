@@ -115,8 +115,6 @@ Image WavesHeightField(int size) {
     return image;
 }
 
-}  // namespace
-
 class BumpQuad : public Demo {
 public:
     bool Init() override {
@@ -144,7 +142,7 @@ public:
         SetUniform(program, "persp", camera.persp);
         vec4 h = camera.modelview * vec4(light, 1);
         SetUniform(program, "light", vec3(h.x, h.y, h.z));
-        SetUniform(program, "mode", Variant() == "flat" ? 1 : Variant() == "normals" ? 2 : 0);
+        SetUniform(program, "mode", VariantIs("flat") ? 1 : VariantIs("normals") ? 2 : 0);
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, normalMap);
         SetUniform(program, "bumpMap", 0);
@@ -243,3 +241,5 @@ ABINITIO_DEMO(BumpQuad, {.id = "bump-quad",
                                  "deeper / shallower bumps; Tab: next variant",
                          .variants = {{"flat", "the same quad without the bump map (normal N only)"},
                                       {"normals", "the normal map shown as colour (RGB = (n+1)/2)"}}});
+
+}  // namespace

@@ -29,9 +29,7 @@ const char *textureFile = "meshes/spot/spot_texture.png";
 const vec3 background(.18f, .2f, .24f);
 const vec3 plainColor(.5f, .68f, .95f);  // a cool blue, far from every colour of the texture
 
-}  // namespace
-
-class MeshDemo : public Demo {
+class MeshViewer : public Demo {
 public:
     // Reads the mesh and its texture once; the topology is computed once, as it never changes.
     bool Init() override {
@@ -86,16 +84,15 @@ private:
 
     void ApplyVariant() {
         MeshStyle &s = mesh.style;
-        const std::string &v = Variant();
-        s.faceted = v == "faceted";
-        s.useTexture = v == "textured";
-        s.cullBackFaces = s.useCleaver = v == "culled";
+        s.faceted = VariantIs("faceted");
+        s.useTexture = VariantIs("textured");
+        s.cullBackFaces = s.useCleaver = VariantIs("culled");
         // The cut removes the half nearer the initial view (object z < 0), opening the inside to it.
         s.cleaver = vec4(-1, 0, 0, 0);
     }
 };
 
-ABINITIO_DEMO(MeshDemo,
+ABINITIO_DEMO(MeshViewer,
               {.id = "mesh",
                .chapter = 15,
                .section = "15.1",
@@ -106,3 +103,5 @@ ABINITIO_DEMO(MeshDemo,
                    {"faceted", "sec 15.3: flat shading from dFdx/dFdy, no duplicated vertices"},
                    {"textured", "exercise 15.5: the texture through the mesh's uvs"},
                    {"culled", "sec 15.4: cut open, back faces culled: the background shows inside"}}});
+
+}  // namespace

@@ -53,9 +53,7 @@ struct Item {
 // The file's name without its folder, for listings.
 std::string Leaf(const std::string &path) { return std::filesystem::path(path).filename().string(); }
 
-}  // namespace
-
-class MeshSceneDemo : public Demo {
+class MeshScene : public Demo {
 public:
     // Three Spots side by side, turned differently so they read as separate objects.
     bool Init() override {
@@ -122,7 +120,7 @@ public:
         if (key == 'L') ctrl ? Load() : List();
         if (key == 'O') Open();
         if (key == 'T') NextTexture();
-        if (key == GLFW_KEY_DELETE || key == 'X') Delete();
+        if (key == Key::Delete || key == 'X') Delete();
     }
 
 private:
@@ -284,7 +282,7 @@ private:
 };
 
 ABINITIO_DEMO(
-    MeshSceneDemo,
+    MeshScene,
     {.id = "mesh-scene",
      .chapter = 15,
      .section = "15.7",
@@ -292,3 +290,5 @@ ABINITIO_DEMO(
      .keys = "click: pick a mesh; drag it: move (Mover); drag elsewhere: rotate the camera (shift or "
              "right: pan); wheel: dolly; O: add a mesh; T: next texture; Delete or X: delete; "
              "L: list; ctrl-S: save scene ($ABINITIO_SCENE or ./abinitio.scene); ctrl-L: load scene"});
+
+}  // namespace

@@ -42,8 +42,6 @@ void DashedLine(vec3 a, vec3 b, int dashes, vec3 color) {
         Line(lerp(a, b, float(i) / dashes), lerp(a, b, float(i + 1) / dashes), 1.5f, color);
 }
 
-}  // namespace
-
 class BezierCurve : public Demo {
 public:
     bool Init() override {
@@ -79,7 +77,7 @@ public:
         float t = u - c;
         vec3 dot = curves[c].Point(t);
         Disk(dot, 14, dotColor);
-        if (Variant() == "frenet") ShowFrame(curves[c], t);
+        if (VariantIs("frenet")) ShowFrame(curves[c], t);
     }
     // Press on a control point grabs it; anywhere else starts a camera drag.
     void MouseButton(float x, float y, int button, bool down, int mods) override {
@@ -115,7 +113,7 @@ private:
     Bezier curves[2];
     int picked = -1;  // 0..6: curves[0].p[0..3], then curves[1].p[1..3] (JoinC2's numbering)
 
-    int NumCurves() const { return Variant() == "c2" ? 2 : 1; }
+    int NumCurves() const { return VariantIs("c2") ? 2 : 1; }
     // The control point numbered i (see picked).
     vec3 *PointAt(int i) { return i <= 3 ? &curves[0].p[i] : &curves[1].p[i - 3]; }
     // The control point under the mouse (the nearest if several), or -1.
@@ -134,7 +132,7 @@ private:
         mover.Unset();
         picked = -1;
         // frenet: turned, so the binormal (out of the curve's rough plane) reads in depth
-        vec3 rotation = Variant() == "frenet" ? vec3(-20, 30, 0) : vec3(0, 0, 0);
+        vec3 rotation = VariantIs("frenet") ? vec3(-20, 30, 0) : vec3(0, 0, 0);
         camera = Camera(std::max(1, Width()), std::max(1, Height()), rotation, vec3(0, 0, -6), 30);
         if (NumCurves() == 1) {
             curves[0] = single;
@@ -179,3 +177,5 @@ ABINITIO_DEMO(BezierCurve,
                .variants = {{"c2", "bonus 2: two curves kept C2 at their joint while any point is dragged"},
                             {"frenet", "the Frenet frame and the curvature vector at the moving dot"}},
                .animates = true});
+
+}  // namespace

@@ -55,9 +55,7 @@ vec2 Spiral(float x, float scale) {
 }
 const char *spiralText = "Around and around the text goes, growing as it spirals";
 
-}  // namespace
-
-class TextDemo : public Demo {
+class TextSizes : public Demo {
 public:
     bool Init() override {
         std::string error;
@@ -72,14 +70,15 @@ public:
     void VariantChanged() override { Reset(); }
     void Resize(int width, int height) override { camera.Resize(width, height); }
     // The default variant turns its cube with time; the spiral and curve variants hold still.
-    bool Animating() const override { return Variant() != "spiral" && Variant().rfind("curve", 0) != 0; }
+    bool OnCurve() const { return VariantIs("curve") || VariantIs("curve-frenet"); }
+    bool Animating() const override { return !VariantIs("spiral") && !OnCurve(); }
     void Display(double time) override {
         glClearColor(background.x, background.y, background.z, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glDisable(GL_DEPTH_TEST);
-        if (Variant() == "spiral")
+        if (VariantIs("spiral"))
             DisplaySpiral();
-        else if (Variant().rfind("curve", 0) == 0)
+        else if (OnCurve())
             DisplayCurve();
         else
             DisplayLinesAndCube(time);
@@ -92,7 +91,7 @@ public:
             return;
         }
         for (vec3 &p : curve.p)
-            if (Variant().rfind("curve", 0) == 0 && MouseOver(x, y, p, camera.fullview, Width(), Height())) {
+            if (OnCurve() && MouseOver(x, y, p, camera.fullview, Width(), Height())) {
                 mover.Down(&p, x, y, camera.modelview, camera.persp, Width(), Height());
                 return;
             }
@@ -175,7 +174,7 @@ private:
         vec3 toEye = camera.Position() - curve.Point(.5f);
         if (length(up) < .5f) up = toEye;
         if (dot(up, toEye) < 0) up = -1 * up;
-        bool frenet = Variant() == "curve-frenet";
+        bool frenet = VariantIs("curve-frenet");
         float size = TextScale() * curveTextSize;
         Font &font = GetFont(size);
         float length = curve.ArcLength(), s = .05f;
@@ -195,7 +194,7 @@ private:
     }
 };
 
-ABINITIO_DEMO(TextDemo,
+ABINITIO_DEMO(TextSizes,
               {.id = "text",
                .chapter = 17,
                .section = "17.4",
@@ -207,3 +206,5 @@ ABINITIO_DEMO(TextDemo,
                             {"curve-frenet",
                              "bonus: the book's Frenet frame flips the text at the inflection"}},
                .animates = true});
+
+}  // namespace

@@ -22,9 +22,10 @@
 #include "abinitio/Draw.h"
 #include "abinitio/Texture.h"  // FindAsset
 #include "abinitio/Widgets.h"
-#include "common/PatchRenderer.h"
+#include "kit/PatchRenderer.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 
@@ -46,9 +47,7 @@ BezierPatch DefaultPatch() {
 // Newell's teapot is z-up and about 6.4 wide: turned y-up, centred and scaled to about 2.6 across.
 vec3 TeapotToWorld(vec3 p) { return .4f * vec3(p.x - .2f, p.z - 1.575f, -p.y); }
 
-}  // namespace
-
-class BezierPatchDemo : public Demo {
+class PatchSubdivision : public Demo {
 public:
     bool Init() override {
         if (!renderer.Init()) return Fail("cannot build the patch shader");
@@ -108,7 +107,7 @@ public:
             camera.MouseUp();
             return;
         }
-        vec3 *picked = Variant() == "teapot" ? nullptr : Pick(x, y);
+        vec3 *picked = VariantIs("teapot") ? nullptr : Pick(x, y);
         if (picked && button == MouseLeft) {
             mover.Down(picked, x, y, camera.modelview, camera.persp, Width(), Height());
         } else {
@@ -127,8 +126,8 @@ public:
     void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
     void Key(int key, int) override {
         if (key == 'R') Reset();
-        if (key == '=' || key == 334 /* GLFW_KEY_KP_ADD */) res = std::min(64, res * 2), SetVertices();
-        if (key == '-' || key == 333 /* GLFW_KEY_KP_SUBTRACT */) res = std::max(1, res / 2), SetVertices();
+        if (key == '=' || key == Key::KeypadAdd) res = std::min(64, res * 2), SetVertices();
+        if (key == '-' || key == Key::KeypadSubtract) res = std::max(1, res / 2), SetVertices();
     }
 
 private:
@@ -154,7 +153,7 @@ private:
     void Reset() {
         mover.Unset();
         patch = DefaultPatch();
-        bool pot = Variant() == "teapot";
+        bool pot = VariantIs("teapot");
         res = pot ? 8 : 16;
         camera = Camera(std::max(1, Width()), std::max(1, Height()), pot ? vec3(20, -30, 0) : vec3(-55, 0, 0),
                         pot ? vec3(0, 0, -6) : vec3(0, -.3f, -4.5f), 30);
@@ -167,10 +166,10 @@ private:
         auto add = [&evaluators](const BezierPatch &b) {
             evaluators.push_back([b](float s, float t, vec3 &p, vec3 &n) { b.Vertex(s, t, p, n); });
         };
-        if (Variant() == "teapot") {
+        if (VariantIs("teapot")) {
             for (const BezierPatch &b : teapot) add(b);
             if (teapot.empty() && status.empty()) status = "assets/patches/teapot.bpt not found";
-        } else if (Variant() == "subdivide") {
+        } else if (VariantIs("subdivide")) {
             BezierPatch sub[4];
             patch.Subdivide(sub);
             for (const BezierPatch &b : sub) add(b);
@@ -191,7 +190,7 @@ private:
 };
 
 ABINITIO_DEMO(
-    BezierPatchDemo,
+    PatchSubdivision,
     {.id = "bezier-patch",
      .chapter = 18,
      .section = "18.7",
@@ -201,3 +200,5 @@ ABINITIO_DEMO(
      .variants = {{"lines", "the quads drawn as line loops instead of shaded"},
                   {"subdivide", "subdivision into 4 sub-patches (49 control points), one colour each"},
                   {"teapot", "the Utah teapot: Newell's 32 patches from assets/patches/teapot.bpt"}}});
+
+}  // namespace

@@ -14,9 +14,10 @@
 #include "abinitio/Demo.h"
 #include "abinitio/Draw.h"
 #include "abinitio/Widgets.h"
-#include "common/PatchRenderer.h"
+#include "kit/PatchRenderer.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 
@@ -30,9 +31,7 @@ const vec3 initialRing[12] = {vec3(-1, -1, 0), vec3(-.33f, -1, .6f), vec3(.33f, 
                               vec3(1, 1, 0),   vec3(.33f, 1, -.5f),  vec3(-.33f, 1, .3f),
                               vec3(-1, 1, 0),  vec3(-1, .33f, -.4f), vec3(-1, -.33f, .4f)};
 
-}  // namespace
-
-class CoonsPatchDemo : public Demo {
+class CoonsSurface : public Demo {
 public:
     bool Init() override {
         if (!renderer.Init()) return Fail("cannot build the patch shader");
@@ -120,10 +119,12 @@ private:
     }
 };
 
-ABINITIO_DEMO(CoonsPatchDemo,
+ABINITIO_DEMO(CoonsSurface,
               {.id = "coons-patch",
                .chapter = 18,
                .section = "18.1",
                .title = "Coons patch: a surface from four draggable boundary curves",
                .keys = "drag a control point: move it (in the plane facing you); drag elsewhere: rotate; "
                        "shift-drag: move; wheel: dolly; R: reset"});
+
+}  // namespace

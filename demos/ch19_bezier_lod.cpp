@@ -21,17 +21,17 @@
 #include "abinitio/Camera.h"
 #include "abinitio/Demo.h"
 #include "abinitio/Magnifier.h"
-#include "common/GpuBezier.h"
+#include "kit/GpuBezier.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 const vec3 background(.95f, .95f, .93f), teapotColor(.85f, .6f, .25f), patchColor(.25f, .45f, .95f),
     wireColor(.25f, .12f, .02f), patchColor2(.45f, .75f, 1);
 constexpr int kSubQuadLevel = 32;
-}  // namespace
 
-class BezierLodDemo : public Demo {
+class BezierLod : public Demo {
 public:
     bool Init() override {
         if (!lod.Init(true) || !fixed.Init(false)) return Fail("cannot build the tessellation shaders");
@@ -56,31 +56,31 @@ public:
         GLuint triangles = Draw(false);
         glDisable(GL_POLYGON_OFFSET_FILL);
         // 96 lines per side would hide the patch: sub-quads show as a checkerboard instead
-        if (Variant() != "subquads") {
+        if (!VariantIs("subquads")) {
             glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
             Draw(true);
             glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
         }
         glDisable(GL_DEPTH_TEST);
         char text[120];
-        if (Variant() == "subquads")
+        if (VariantIs("subquads"))
             std::snprintf(text, sizeof(text),
                           "%u triangles: %d x %d sub-quads at level %d = %d per side (max level %d)",
                           triangles, subQuads, subQuads, kSubQuadLevel, subQuads * kSubQuadLevel, maxLevel);
-        else if (Variant() == "fixed")
+        else if (VariantIs("fixed"))
             std::snprintf(text, sizeof(text), "%u triangles: every patch at level 16", triangles);
         else
             std::snprintf(text, sizeof(text), "%u triangles: level = boundary pixels / %g, 2..32", triangles,
                           double(pixelsPerLevel));
         status = text;
-        if (Variant() == "magnifier")
+        if (VariantIs("magnifier"))
             magnifier.Display(int2(10, Height() - magnifier.displaySize.i2 - 10), Width(), Height());
     }
     void MouseButton(float x, float y, int button, bool down, int mods) override {
         if (!down) {
             camera.MouseUp();
             dragMagnifier = false;
-        } else if (Variant() == "magnifier" && magnifier.Hit(x, y)) {
+        } else if (VariantIs("magnifier") && magnifier.Hit(x, y)) {
             dragMagnifier = true;
             magnifier.Down(x, y);
         } else
@@ -92,8 +92,8 @@ public:
     }
     void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
     void Key(int key, int) override {
-        bool finer = key == '=' || key == 334 /* GLFW_KEY_KP_ADD */, coarser = key == '-' || key == 333;
-        if (Variant() == "subquads") {
+        bool finer = key == '=' || key == Key::KeypadAdd, coarser = key == '-' || key == Key::KeypadSubtract;
+        if (VariantIs("subquads")) {
             if (finer) subQuads = std::min(4, subQuads + 1);
             if (coarser) subQuads = std::max(1, subQuads - 1);
         } else {
@@ -114,8 +114,8 @@ private:
 
     // Draws the variant's patches (shaded, or flat-coloured as lines); returns the triangles made.
     GLuint Draw(bool lines) {
-        bool sub = Variant() == "subquads";
-        GpuBezier &gpu = sub || Variant() == "fixed" ? fixed : lod;
+        bool sub = VariantIs("subquads");
+        GpuBezier &gpu = sub || VariantIs("fixed") ? fixed : lod;
         gpu.Use(camera.modelview, camera.persp, Width(), Height(), sub ? float(kSubQuadLevel) : 16.f);
         if (&gpu == &lod) SetUniform(gpu.program, "pixelsPerLevel", pixelsPerLevel);
         gpu.Color(lines ? wireColor : teapotColor, !lines);
@@ -158,7 +158,7 @@ private:
 };
 
 ABINITIO_DEMO(
-    BezierLodDemo,
+    BezierLod,
     {.id = "bezier-lod",
      .chapter = 19,
      .section = "19.6",
@@ -169,3 +169,5 @@ ABINITIO_DEMO(
                   {"fixed", "no control shader: every patch at level 16"},
                   {"subquads", "one patch as 3 x 3 sub-quads at level 32 (96 per side, beyond the max 64)"},
                   {"magnifier", "the Magnifier enlarges a window of pixels to show the triangle density"}}});
+
+}  // namespace

@@ -15,9 +15,10 @@
 
 #include "abinitio/Camera.h"
 #include "abinitio/Demo.h"
-#include "common/GpuBezier.h"
+#include "kit/GpuBezier.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 const vec3 background(.95f, .95f, .93f), teapotColor(.85f, .6f, .25f), wireColor(.35f, .2f, .05f);
@@ -31,9 +32,8 @@ vec3 PatchColor(int k) {
                  vec3(0, 1 - f, 1), vec3(f, 0, 1),     vec3(1, 0, 1 - f)};
     return .2f * vec3(1, 1, 1) + .75f * c[i % 6];
 }
-}  // namespace
 
-class TeapotDemo : public Demo {
+class Teapot : public Demo {
 public:
     bool Init() override {
         if (!gpu.Init(false)) return Fail("cannot build the tessellation shader");
@@ -43,7 +43,7 @@ public:
         return true;
     }
     // Lines are legible at a coarser level.
-    void VariantChanged() override { level = Variant() == "lines" ? 8 : 16; }
+    void VariantChanged() override { level = VariantIs("lines") ? 8 : 16; }
     void Resize(int width, int height) override { camera.Resize(width, height); }
     // One patch primitive per Bézier patch, its control points as the uniform pts.
     void Display(double) override {
@@ -51,7 +51,7 @@ public:
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glEnable(GL_DEPTH_TEST);
         gpu.Use(camera.modelview, camera.persp, Width(), Height(), float(level));
-        bool lines = Variant() == "lines", colours = Variant() == "patches";
+        bool lines = VariantIs("lines"), colours = VariantIs("patches");
         if (lines) glEnable(GL_POLYGON_OFFSET_FILL), glPolygonOffset(1, 1);
         gpu.Color(teapotColor);
         gpu.BeginCount();
@@ -84,8 +84,8 @@ public:
     }
     void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
     void Key(int key, int) override {
-        if (key == '=' || key == 334 /* GLFW_KEY_KP_ADD */) level = std::min(64, level * 2);
-        if (key == '-' || key == 333 /* GLFW_KEY_KP_SUBTRACT */) level = std::max(2, level / 2);
+        if (key == '=' || key == Key::KeypadAdd) level = std::min(64, level * 2);
+        if (key == '-' || key == Key::KeypadSubtract) level = std::max(2, level / 2);
     }
 
 private:
@@ -96,7 +96,7 @@ private:
 };
 
 ABINITIO_DEMO(
-    TeapotDemo,
+    Teapot,
     {.id = "teapot",
      .chapter = 19,
      .section = "19.3",
@@ -104,3 +104,5 @@ ABINITIO_DEMO(
      .keys = "drag: rotate; shift-drag: move; wheel: dolly; + / -: tessellation level; Tab: next variant",
      .variants = {{"lines", "the generated triangles drawn as lines over the shading"},
                   {"patches", "each of the 32 patches in its own colour"}}});
+
+}  // namespace

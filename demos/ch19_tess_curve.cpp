@@ -57,8 +57,6 @@ constexpr int kMaxRes = 64;      // GL_MAX_TESS_GEN_LEVEL is at least 64
 constexpr float kDiskSize = 14;  // control points' disks, pixels
 const vec3 kPoints[4] = {{-1.2f, -.6f, 0}, {-.6f, .9f, .3f}, {.7f, .8f, -.3f}, {1.1f, -.5f, 0}};
 
-}  // namespace
-
 class TessCurve : public Demo {
 public:
     bool Init() override {
@@ -149,3 +147,5 @@ ABINITIO_DEMO(TessCurve, {.id = "tess-curve",
                           .keys = "- / =: segments down / up (shift: halve / double); drag a control point: "
                                   "move it; elsewhere drag: rotate, shift-drag or right-drag: move; wheel: "
                                   "dolly"});
+
+}  // namespace

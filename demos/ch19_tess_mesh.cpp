@@ -96,9 +96,8 @@ const char *pShader = R"(#version 410 core
         float d = max(0, dot(N, L)), s = dot(N, L) > 0 ? .3 * pow(max(0, dot(reflect(-L, N), E)), 30) : 0;
         pColor = vec4(min(vec3(1), (.1 + .85 * d) * color + s), 1);
     })";
-}  // namespace
 
-class TessMeshDemo : public Demo {
+class TessMesh : public Demo {
 public:
     bool Init() override {
         std::string error, file = FindAsset("meshes/spot/spot_triangulated.obj");
@@ -122,7 +121,7 @@ public:
     void VariantChanged() override {
         // the opened variants are undisplaced, so only the lighting of the inside differs
         displacement = Variant().empty() ? kDisplacement : 0;
-        reverse = Variant() != "unlit-backs";
+        reverse = !VariantIs("unlit-backs");
     }
     void Resize(int width, int height) override { camera.Resize(width, height); }
     // One pass over every triangle as a patch.
@@ -134,7 +133,7 @@ public:
         SetUniform(program, "modelview", camera.modelview);
         SetUniform(program, "persp", camera.persp);
         SetUniform(program, "level", float(level));
-        SetUniform(program, "cut", Variant() == "open" || Variant() == "unlit-backs");
+        SetUniform(program, "cut", VariantIs("open") || VariantIs("unlit-backs"));
         SetUniform(program, "displacement", displacement);
         SetUniform(program, "reverseBackFaces", reverse);
         SetUniform(program, "color", cowColor);
@@ -159,8 +158,8 @@ public:
     }
     void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
     void Key(int key, int) override {
-        if (key == '=' || key == 334 /* GLFW_KEY_KP_ADD */) displacement = std::min(.2f, displacement + .01f);
-        if (key == '-' || key == 333 /* GLFW_KEY_KP_SUBTRACT */)
+        if (key == '=' || key == Key::KeypadAdd) displacement = std::min(.2f, displacement + .01f);
+        if (key == '-' || key == Key::KeypadSubtract)
             displacement = std::max(0.f, displacement - .01f);
         if (key == '[') level = std::max(1, level - 1);
         if (key == ']') level = std::min(16, level + 1);
@@ -178,7 +177,7 @@ private:
     bool reverse = true;
 };
 
-ABINITIO_DEMO(TessMeshDemo,
+ABINITIO_DEMO(TessMesh,
               {.id = "tess-mesh",
                .chapter = 19,
                .section = "19.7",
@@ -189,3 +188,5 @@ ABINITIO_DEMO(TessMeshDemo,
                    {"flat", "zero displacement: the plain mesh's silhouette"},
                    {"open", "the near half cut away: the inside (back faces) lit by the one-pass reversal"},
                    {"unlit-backs", "the same opening without the reversal: back faces dark"}}});
+
+}  // namespace

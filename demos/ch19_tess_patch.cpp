@@ -15,16 +15,16 @@
 #include "abinitio/Demo.h"
 #include "abinitio/Draw.h"
 #include "abinitio/Widgets.h"
-#include "common/GpuBezier.h"
+#include "kit/GpuBezier.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 const vec3 background(.95f, .95f, .93f), meshColor(.45f, .45f, .45f), pointColor(.85f, .1f, .1f),
     surfaceColor(.25f, .45f, .95f), wireColor(.05f, .1f, .35f);
-}  // namespace
 
-class TessPatchDemo : public Demo {
+class TessPatch : public Demo {
 public:
     bool Init() override {
         if (!gpu.Init(false)) return Fail("cannot build the tessellation shader");
@@ -39,7 +39,7 @@ public:
         glEnable(GL_DEPTH_TEST);
         gpu.Use(camera.modelview, camera.persp, Width(), Height(), float(level));
         gpu.Color(surfaceColor);
-        bool lines = Variant() == "lines";
+        bool lines = VariantIs("lines");
         // push the fill back so the wireframe drawn over it wins the depth test
         if (lines) glEnable(GL_POLYGON_OFFSET_FILL), glPolygonOffset(1, 1);
         gpu.BeginCount();
@@ -94,8 +94,8 @@ public:
     void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
     void Key(int key, int) override {
         if (key == 'R') Reset();
-        if (key == '=' || key == 334 /* GLFW_KEY_KP_ADD */) level = std::min(64, level * 2);
-        if (key == '-' || key == 333 /* GLFW_KEY_KP_SUBTRACT */) level = std::max(2, level / 2);
+        if (key == '=' || key == Key::KeypadAdd) level = std::min(64, level * 2);
+        if (key == '-' || key == Key::KeypadSubtract) level = std::max(2, level / 2);
     }
 
 private:
@@ -127,7 +127,7 @@ private:
 };
 
 ABINITIO_DEMO(
-    TessPatchDemo,
+    TessPatch,
     {.id = "tess-patch",
      .chapter = 19,
      .section = "19.3",
@@ -135,3 +135,5 @@ ABINITIO_DEMO(
      .keys = "drag a control point: move it; drag elsewhere: rotate; shift-drag: move; wheel: dolly; "
              "+ / -: tessellation level; R: reset; Tab: next variant",
      .variants = {{"lines", "the generated triangles drawn as lines over the shading"}}});
+
+}  // namespace

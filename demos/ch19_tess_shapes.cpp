@@ -16,9 +16,10 @@
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
 #include "abinitio/Texture.h"
-#include "common/QuadPatch.h"
+#include "kit/QuadPatch.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 
@@ -83,8 +84,6 @@ const char *pixelShader = R"(
 constexpr int kDefaultLevel = 32;  // 2048 triangles: a chord error under a pixel at this size
 const vec3 kLight(-4, 5, 6);       // eye space: upper left, in front
 
-}  // namespace
-
 class TessShapes : public Demo {
 public:
     bool Init() override {
@@ -105,7 +104,7 @@ public:
         glUseProgram(program);
         SetUniform(program, "modelview", camera.modelview);
         SetUniform(program, "persp", camera.persp);
-        SetUniform(program, "torus", Variant() == "torus");
+        SetUniform(program, "torus", VariantIs("torus"));
         SetUniform(program, "light", kLight);
         SetUniform(program, "textureMap", 0);
         glActiveTexture(GL_TEXTURE0);
@@ -145,3 +144,5 @@ ABINITIO_DEMO(TessShapes, {.id = "tess-shapes",
                                    "wireframe; drag: rotate, shift-drag or right-drag: move; wheel: dolly; "
                                    "Tab: next variant",
                            .variants = {{"torus", "Part B: the torus (the default is Part A's cylinder)"}}});
+
+}  // namespace

@@ -19,9 +19,10 @@
 #include "abinitio/GLObjects.h"
 #include "abinitio/ImageOps.h"
 #include "abinitio/Texture.h"
-#include "common/QuadPatch.h"
+#include "kit/QuadPatch.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 
@@ -93,8 +94,6 @@ constexpr float kAxisTilt = 23.4f;      // degrees, as the Earth's
 constexpr float kTurnRate = 20;         // degrees per second
 const vec3 kSun(-6, 4, 6);              // eye space: upper left, in front
 
-}  // namespace
-
 class TessSphere : public Demo {
 public:
     bool Init() override {
@@ -117,10 +116,10 @@ public:
     }
     // Each variant starts at the default level with its own maps and line setting.
     void VariantChanged() override {
-        bool plain = Variant() == "texture";
+        bool plain = VariantIs("texture");
         displace = !plain;
         useBump = !plain;
-        wireframe = Variant() == "wireframe";
+        wireframe = VariantIs("wireframe");
         patch.level = wireframe ? kDefaultLevel / 2 : kDefaultLevel;  // coarser, so the lines stay apart
     }
     void Resize(int width, int height) override { camera.Resize(width, height); }
@@ -187,3 +186,5 @@ ABINITIO_DEMO(
      .variants = {{"texture", "the texture-mapped globe only: no displacement, no bump"},
                   {"wireframe", "the tessellation's triangles (level 24) drawn over the globe"}},
      .animates = true});
+
+}  // namespace

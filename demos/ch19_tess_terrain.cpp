@@ -115,8 +115,6 @@ vec3 Ramp(float h) {
     return lerp(lerp(green, brown, t1), snow, t2);
 }
 
-}  // namespace
-
 class TessTerrain : public Demo {
 public:
     bool Init() override {
@@ -151,7 +149,7 @@ public:
     }
     // Each variant starts at the default level with its own displacement and line setting.
     void VariantChanged() override {
-        wireframe = Variant() == "wireframe";
+        wireframe = VariantIs("wireframe");
         level = wireframe ? kDefaultLevel / 2 : kDefaultLevel;  // coarser, so the lines stay apart
         useBump = true;
     }
@@ -164,7 +162,7 @@ public:
         SetUniform(program, "modelview", camera.modelview);
         SetUniform(program, "persp", camera.persp);
         // Flat displaces nothing but keeps the bump map's relief: fig. 19-2's flat, bump-mapped quad.
-        SetUniform(program, "heightScale", Variant() == "flat" ? 0.f : kHeightScale);
+        SetUniform(program, "heightScale", VariantIs("flat") ? 0.f : kHeightScale);
         SetUniform(program, "bumpScale", kHeightScale);
         SetUniform(program, "heightField", 0);
         SetUniform(program, "bumpMap", 1);
@@ -258,3 +256,5 @@ ABINITIO_DEMO(
      .variants = {{"flat", "no displacement (heightScale 0): the flat quad, bump and texture mapped"},
                   {"wireframe", "the tessellation's triangles (level 16) drawn over the terrain"}},
      .animates = true});
+
+}  // namespace

@@ -12,9 +12,10 @@
 #include "abinitio/Camera.h"
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
-#include "common/Torus.h"
+#include "kit/Torus.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 
@@ -84,9 +85,7 @@ const char *pixelShader = R"(
     void main() { pColor = vec4(gColor, 1); }
 )";
 
-}  // namespace
-
-class NormalsDebugDemo : public Demo {
+class NormalsDebug : public Demo {
 public:
     // A 16 x 8 torus, coarse enough that each triangle's outline and normal can be seen.
     bool Init() override {
@@ -95,7 +94,7 @@ public:
         if (!surface || !debug) return Fail("normals-debug shaders: " + LastShaderError());
         std::vector<vec3> points, normals;
         std::vector<int3> triangles;
-        ch20::Torus(16, 8, 1, .4f, points, normals, triangles);
+        Torus(16, 8, 1, .4f, points, normals, triangles);
         count = int(triangles.size()) * 3;
         vao.Create();
         size_t pSize = points.size() * sizeof(vec3);
@@ -165,12 +164,12 @@ private:
     // Each variant starts from its own switches.
     void ApplyVariant() {
         outlines = faceNormals = shaded = true;
-        vertexNormals = Variant() == "vertex-normals";
+        vertexNormals = VariantIs("vertex-normals");
     }
 };
 
 ABINITIO_DEMO(
-    NormalsDebugDemo,
+    NormalsDebug,
     {.id = "normals-debug",
      .chapter = 20,
      .section = "20.4",
@@ -178,3 +177,5 @@ ABINITIO_DEMO(
      .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; O: outlines; N: face normals; "
              "V: vertex normals; S: shaded surface; Tab: next variant",
      .variants = {{"vertex-normals", "also the mesh's own vertex normals (magenta), to compare"}}});
+
+}  // namespace

@@ -122,9 +122,7 @@ const Corner corners[4] = {{{-1, -1, 0}, {.05f, .05f, .2f}, {0, 0}},
                            {{.4f, 1, 0}, {1, .95f, .6f}, {1, 1}},
                            {{-.8f, .6f, 0}, {.05f, .05f, .2f}, {0, 1}}};
 
-}  // namespace
-
-class QuadInterpDemo : public Demo {
+class QuadInterp : public Demo {
 public:
     bool Init() override {
         program.Reset(LinkProgramViaCode(&vertexShader, nullptr, nullptr, &geometryShader, &pixelShader));
@@ -150,7 +148,7 @@ public:
         SetUniform(program, "image", 0);
         SetUniform(program, "persp", camera.persp);
         SetUniform(program, "vp", vec4(0, 0, float(Width()), float(Height())));
-        SetUniform(program, "textured", Variant() == "textured");
+        SetUniform(program, "textured", VariantIs("textured"));
         vao.Bind();
         for (int side = 0; side < 2; side++) {
             mat4 model = Translate(side ? .95f : -.95f, 0, 0) * RotateX(-40) * Scale(.8f);
@@ -180,7 +178,7 @@ private:
 };
 
 ABINITIO_DEMO(
-    QuadInterpDemo,
+    QuadInterp,
     {.id = "quad-interp",
      .chapter = 20,
      .section = "20.3",
@@ -188,3 +186,5 @@ ABINITIO_DEMO(
          "Quad interpolation: two triangles (left) vs Hormann-Tarini bilinear, perspective-correct (right)",
      .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; Tab: next variant",
      .variants = {{"textured", "a checkerboard through the uvs: bent at the diagonal on the left only"}}});
+
+}  // namespace

@@ -83,9 +83,7 @@ const char *pixelShader = R"(
     void main() { pColor = vec4(color, 1); }
 )";
 
-}  // namespace
-
-class SilhouetteDemo : public Demo {
+class Silhouette : public Demo {
 public:
     // Reads the cow for shading, and welds its points into a second, adjacency-indexed buffer.
     bool Init() override {
@@ -113,7 +111,7 @@ public:
         glClearColor(background.x, background.y, background.z, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glEnable(GL_DEPTH_TEST);
-        bool linesOnly = Variant() == "lines-only";
+        bool linesOnly = VariantIs("lines-only");
         // Lines only: the surface still writes depth, so hidden silhouettes stay hidden.
         if (linesOnly) glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
         mesh.Display(camera);
@@ -154,10 +152,12 @@ private:
 };
 
 ABINITIO_DEMO(
-    SilhouetteDemo,
+    Silhouette,
     {.id = "silhouette",
      .chapter = 20,
      .section = "20.2",
      .title = "Silhouette edges from GL_TRIANGLES_ADJACENCY, drawn as thick quads",
      .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; +/-: line width; Tab: next variant",
      .variants = {{"lines-only", "the silhouette alone; the surface only hides what is behind it"}}});
+
+}  // namespace

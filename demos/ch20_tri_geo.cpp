@@ -86,9 +86,7 @@ const char *pixelShader = R"(
     }
 )";
 
-}  // namespace
-
-class TriGeoDemo : public Demo {
+class TriGeo : public Demo {
 public:
     // Buffers the three points of one triangle; the program is vertex, geometry and pixel stages.
     bool Init() override {
@@ -105,7 +103,7 @@ public:
         camera.SetModelview(Translate(0, 0, -3.5f) * RotateX(6) * RotateY(-8) * RotateZ(20));
         return true;
     }
-    ~TriGeoDemo() override {
+    ~TriGeo() override {
         if (query) glDeleteQueries(1, &query);
     }
     void Resize(int width, int height) override { camera.Resize(width, height); }
@@ -118,7 +116,7 @@ public:
         // the tetrahedron's centroid is a quarter of its height above the triangle: centre it
         SetUniform(program, "modelview", camera.modelview * Translate(0, 0, -.2f));
         SetUniform(program, "persp", camera.persp);
-        SetUniform(program, "bipyramid", Variant() == "bipyramid");
+        SetUniform(program, "bipyramid", VariantIs("bipyramid"));
         vao.Bind();
         glBeginQuery(GL_PRIMITIVES_GENERATED, query);
         glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -149,10 +147,12 @@ private:
     Camera camera{1, 1};  // its view is set in Init
 };
 
-ABINITIO_DEMO(TriGeoDemo,
+ABINITIO_DEMO(TriGeo,
               {.id = "tri-geo",
                .chapter = 20,
                .section = "20.1",
                .title = "Geometry creation: a tetrahedron emitted by the geometry shader from one triangle",
                .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; Tab: next variant",
                .variants = {{"bipyramid", "exercise 20.1: another object, six triangles from one"}}});
+
+}  // namespace

@@ -15,9 +15,10 @@
 #include "abinitio/Camera.h"
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
-#include "common/Torus.h"
+#include "kit/Torus.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 
@@ -86,9 +87,7 @@ const char *pixelShader = R"(
     }
 )";
 
-}  // namespace
-
-class WireframeDemo : public Demo {
+class Wireframe : public Demo {
 public:
     // A 24 x 12 torus: coarse enough that the outlines leave the shading visible.
     bool Init() override {
@@ -96,7 +95,7 @@ public:
         if (!program) return Fail("wireframe shaders: " + LastShaderError());
         std::vector<vec3> points, normals;
         std::vector<int3> triangles;
-        ch20::Torus(24, 12, 1, .4f, points, normals, triangles);
+        Torus(24, 12, 1, .4f, points, normals, triangles);
         count = int(triangles.size()) * 3;
         vao.Create();
         size_t pSize = points.size() * sizeof(vec3);
@@ -113,7 +112,7 @@ public:
     void Display(double) override {
         glClearColor(background.x, background.y, background.z, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        int mode = Variant() == "lines-only" ? 1 : Variant() == "hidden-line" ? 2 : 0;
+        int mode = VariantIs("lines-only") ? 1 : VariantIs("hidden-line") ? 2 : 0;
         // Lines only: every edge shows, so no depth test, and the lines' alpha blends them smoothly.
         if (mode == 1) {
             glDisable(GL_DEPTH_TEST);
@@ -159,7 +158,7 @@ private:
 };
 
 ABINITIO_DEMO(
-    WireframeDemo,
+    Wireframe,
     {.id = "wireframe",
      .chapter = 20,
      .section = "20.2",
@@ -167,3 +166,5 @@ ABINITIO_DEMO(
      .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; +/-: line width; Tab: next variant",
      .variants = {{"lines-only", "depth test off, (0,0,0,1-t) blended: all edges, front and back"},
                   {"hidden-line", "depth test on, (t,t,t,1): polygons hide the edges behind them"}}});
+
+}  // namespace

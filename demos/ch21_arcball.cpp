@@ -17,9 +17,10 @@
 #include "abinitio/Mesh.h"
 #include "abinitio/Text.h"
 #include "abinitio/Texture.h"
-#include "common/ArcballArc.h"
+#include "kit/ArcballArc.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 
@@ -30,9 +31,7 @@ const vec3 circleColor(.85f, .85f, .85f);  // the arcball's outline
 constexpr float kAxisLength = 1.25f;       // object units: the tips stand clear of the cow
 constexpr float kBallFraction = .4f;       // ball radius as a fraction of min(width, height)
 
-}  // namespace
-
-class ArcballDemo : public Demo {
+class ArcballRotation : public Demo {
 public:
     // Reads the cow; its starting orientation is a three-quarter view.
     bool Init() override {
@@ -113,7 +112,7 @@ private:
             RenderText(size * .6f, size * .6f, vec3(1, 1, 1), size, "drag to rotate");
             return;
         }
-        // The arc between the arcball's mouse-down and current sphere vectors (common/ArcballArc.h).
+        // The arc between the arcball's mouse-down and current sphere vectors (kit/ArcballArc.h).
         DrawArcballArc(arcball, Width(), Height());
         // The drag's quaternion as an angle and an axis (in view coordinates).
         Quaternion q = arcball.GetQ();
@@ -125,8 +124,10 @@ private:
     }
 };
 
-ABINITIO_DEMO(ArcballDemo, {.id = "arcball",
+ABINITIO_DEMO(ArcballRotation, {.id = "arcball",
                             .chapter = 21,
                             .section = "21.6",
                             .title = "The quaternion arcball: the virtual sphere, the drag arc, the rotation",
                             .keys = "drag: rotate (outside the circle: roll); R: reset"});
+
+}  // namespace

@@ -20,10 +20,11 @@
 #include "abinitio/Text.h"
 #include "abinitio/Texture.h"
 #include "abinitio/Widgets.h"
-#include "common/ArcballArc.h"
-#include "common/Shapes.h"
+#include "kit/ArcballArc.h"
+#include "kit/Shapes.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 
@@ -39,9 +40,7 @@ constexpr float kBallWorld = .55f;  // world radius of each mesh's arcball circl
 constexpr float kDotSize = 12;      // pixels
 constexpr float kDotPick = 9;       // pixels from the centre that grab the Mover
 
-}  // namespace
-
-class ArcballMeshesDemo : public Demo {
+class ArcballMeshes : public Demo {
 public:
     // The cow from its file; the box and the ball generated.
     bool Init() override {
@@ -161,10 +160,12 @@ private:
     }
 };
 
-ABINITIO_DEMO(ArcballMeshesDemo,
+ABINITIO_DEMO(ArcballMeshes,
               {.id = "arcball-meshes",
                .chapter = 21,
                .section = "21.8",
                .title = "Exercise: an arcball for multiple meshes (Mover to place, Arcball to orient)",
                .keys = "click: select; drag a centre dot: move; drag inside the circle: rotate; "
                        "wheel: move the selected mesh in depth; R: reset"});
+
+}  // namespace

@@ -16,9 +16,10 @@
 #include "abinitio/Mesh.h"
 #include "abinitio/Quaternion.h"
 #include "abinitio/Text.h"
-#include "common/Shapes.h"
+#include "kit/Shapes.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 
@@ -32,9 +33,7 @@ const vec3 eulerCentre(-.95f, 0, 0), quaternionCentre(.95f, 0, 0);
 // Euler angles (degrees) to a rotation: x first, then y, then z.
 mat4 EulerMatrix(vec3 e) { return RotateZ(e.z) * RotateY(e.y) * RotateX(e.x); }
 
-}  // namespace
-
-class EulerVsQuaternionDemo : public Demo {
+class EulerVsQuaternion : public Demo {
 public:
     // One mesh: a pointer shaft along x with a fin along y, so a roll about the shaft is visible.
     bool Init() override {
@@ -117,10 +116,12 @@ private:
     }
 };
 
-ABINITIO_DEMO(EulerVsQuaternionDemo,
+ABINITIO_DEMO(EulerVsQuaternion,
               {.id = "euler-vs-quaternion",
                .chapter = 21,
                .section = "21.4",
                .title = "Euler-angle vs quaternion interpolation: the wobble vs the planar sweep",
                .keys = "Space: pause; P: step the parameter while paused",
                .animates = true});
+
+}  // namespace

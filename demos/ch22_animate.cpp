@@ -14,9 +14,10 @@
 #include "abinitio/Draw.h"
 #include "abinitio/Mesh.h"
 #include "abinitio/Text.h"
-#include "common/Shapes.h"
+#include "kit/Shapes.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 
@@ -26,9 +27,7 @@ constexpr float kContact = .1f;   // fraction of the bounce on either side of co
 constexpr float kSquash = .35f;   // the y scale loses this much at contact
 constexpr float kStretch = .25f;  // the y scale gains this much at top speed
 
-}  // namespace
-
-class AnimateDemo : public Demo {
+class Animation : public Demo {
 public:
     bool Init() override {
         shapes::Geometry ball = shapes::Sphere(kRadius);
@@ -66,7 +65,7 @@ private:
     Mesh ball, floor;
     mat4 view = Translate(0, -.2f, -6.5f), persp;
 
-    bool Rigid() const { return Variant() == "rigid"; }
+    bool Rigid() const { return VariantIs("rigid"); }
     // The ball's matrix at time s: position on its arc, then the squash or stretch about its centre.
     mat4 BallMatrix(float s) const {
         float phase = s - std::floor(s);  // 0 and 1 at contact, .5 at the top
@@ -88,10 +87,12 @@ private:
     }
 };
 
-ABINITIO_DEMO(AnimateDemo, {.id = "animate",
+ABINITIO_DEMO(Animation, {.id = "animate",
                             .chapter = 22,
                             .section = "22.5",
                             .title = "Animation principles: squash and stretch, arcs, slow in and slow out",
                             .keys = "Tab: rigid variant",
                             .variants = {{"rigid", "no squash or stretch, constant-speed timing"}},
                             .animates = true});
+
+}  // namespace

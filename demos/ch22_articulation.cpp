@@ -13,9 +13,10 @@
 #include "abinitio/Draw.h"
 #include "abinitio/Mesh.h"
 #include "abinitio/Text.h"
-#include "common/Shapes.h"
+#include "kit/Shapes.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 
@@ -24,9 +25,7 @@ const vec3 background(.2f, .22f, .26f);
 constexpr float kBaseHeight = .2f, kLower = 1.2f, kUpper = 1.f, kShade = .45f;
 const vec3 kStartAngles(30, -70, -40);  // shoulder, elbow, wrist (degrees about z)
 
-}  // namespace
-
-class ArticulationDemo : public Demo {
+class Articulation : public Demo {
 public:
     // Builds the four parts and links them into one hierarchy.
     bool Init() override {
@@ -48,11 +47,11 @@ public:
     }
     void Resize(int width, int height) override { persp = Perspective(30, float(width) / height, .1f, 100); }
     // Only the wave variant swings its joints with time.
-    bool Animating() const override { return Variant() == "wave"; }
+    bool Animating() const override { return VariantIs("wave"); }
     void Display(double time) override {
         vec3 a = angles;
         float turn = baseTurn;
-        if (Variant() == "wave") {
+        if (VariantIs("wave")) {
             float s = float(time);
             a += vec3(20 * std::sin(s), 30 * std::sin(1.3f * s + 1), 35 * std::sin(1.7f * s + 2));
             turn += 25 * std::sin(.5f * s);
@@ -104,7 +103,7 @@ private:
     vec3 Joint(int i, vec3 p) const { return Vec3(parts[i].toWorld * vec4(p, 1)); }
 };
 
-ABINITIO_DEMO(ArticulationDemo,
+ABINITIO_DEMO(Articulation,
               {.id = "articulation",
                .chapter = 22,
                .section = "22.2",
@@ -112,3 +111,5 @@ ABINITIO_DEMO(ArticulationDemo,
                .keys = "Q/A shoulder, W/S elbow, E/D wrist, Z/X base; R: reset",
                .variants = {{"wave", "the joints swing with time"}},
                .animates = true});
+
+}  // namespace

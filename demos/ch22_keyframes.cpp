@@ -44,9 +44,7 @@ vec3 CatmullRom(vec3 p0, vec3 p1, vec3 p2, vec3 p3, float u) {
            (2 * p1 + (p2 - p0) * u + (2 * p0 - 5 * p1 + 4 * p2 - p3) * u2 + (3 * p1 - p0 - 3 * p2 + p3) * u3);
 }
 
-}  // namespace
-
-class KeyframesDemo : public Demo {
+class Keyframes : public Demo {
 public:
     bool Init() override {
         std::string path = FindAsset(meshFile), error;
@@ -95,7 +93,7 @@ private:
     float t = 0;
     bool paused = false;
 
-    bool Spline() const { return Variant() == "spline"; }
+    bool Spline() const { return VariantIs("spline"); }
     // The frame at time s (seconds, looping): keys i and i+1 bracket it.
     Frame At(float s) const {
         s = std::fmod(s, float(kKeys));
@@ -110,7 +108,7 @@ private:
     }
 };
 
-ABINITIO_DEMO(KeyframesDemo,
+ABINITIO_DEMO(Keyframes,
               {.id = "keyframes",
                .chapter = 22,
                .section = "22.6",
@@ -118,3 +116,5 @@ ABINITIO_DEMO(KeyframesDemo,
                .keys = "Space: pause; Tab: spline variant",
                .variants = {{"spline", "Catmull-Rom position through the keys (higher order)"}},
                .animates = true});
+
+}  // namespace

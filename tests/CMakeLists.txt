@@ -17,7 +17,7 @@ gtest_discover_tests(cpu_tests TEST_PREFIX "cpu." DISCOVERY_TIMEOUT 60 PROPERTIE
 
 file(GLOB GL_TEST_SOURCES CONFIGURE_DEPENDS gl/*.cpp)
 add_executable(gl_tests ${GL_TEST_SOURCES})
-target_link_libraries(gl_tests PRIVATE abinitio_demos abinitio_gl GTest::gtest)
+target_link_libraries(gl_tests PRIVATE abinitio_demos abinitio_app GTest::gtest)
 target_include_directories(gl_tests PRIVATE common)
 target_compile_definitions(gl_tests PRIVATE ABINITIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            ABINITIO_TOOL="$<TARGET_FILE:abinitio>")
@@ -28,17 +28,17 @@ gtest_discover_tests(gl_tests TEST_PREFIX "gl." DISCOVERY_TIMEOUT 120
 # The book's printed library calls, one file per chapter, compiled as printed (tests/book/).
 file(GLOB BOOK_TEST_SOURCES CONFIGURE_DEPENDS book/*.cpp)
 add_executable(book_tests ${BOOK_TEST_SOURCES})
-target_link_libraries(book_tests PRIVATE abinitio_gl GTest::gtest_main)
+target_link_libraries(book_tests PRIVATE abinitio_app GTest::gtest_main)
 gtest_discover_tests(book_tests TEST_PREFIX "book." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS book)
 
 # The book's complete programs (book/programs/), each run in a window on the test's own Xvfb and
 # its pixels read back through Xlib; a never-drawn window is the negative control.
 find_package(X11 REQUIRED)
 add_executable(book_nothing_drawn book/programs/NothingDrawn.cpp)
-target_link_libraries(book_nothing_drawn PRIVATE abinitio_gl)
+target_link_libraries(book_nothing_drawn PRIVATE abinitio_app)
 add_executable(book_programs_tests book/programs/programs_test.cpp book/programs/glad_test.cpp
                                    book/programs/XWindow.cpp)
-target_link_libraries(book_programs_tests PRIVATE abinitio_gl X11::X11 GTest::gtest_main)
+target_link_libraries(book_programs_tests PRIVATE abinitio_app X11::X11 GTest::gtest_main)
 target_include_directories(book_programs_tests PRIVATE common)
 target_compile_definitions(book_programs_tests PRIVATE
                            ABINITIO_BOOK_PROGRAMS_DIR="${CMAKE_BINARY_DIR}/book/programs"

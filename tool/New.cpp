@@ -109,8 +109,8 @@ std::set<std::string> Needs(const std::string &file) {
         for (const std::string &name : index) {
             std::string base = fs::path(name).filename().string();
             bool named = false;
-            if (name.rfind("demos/common/", 0) == 0)
-                named = text.find("\"common/" + base + "\"") != std::string::npos;
+            if (name.rfind("demos/kit/", 0) == 0)
+                named = text.find("\"kit/" + base + "\"") != std::string::npos;
             else if (name.rfind("demos/shaders/", 0) == 0 || name.rfind("demos/data/", 0) == 0)
                 named = text.find("\"" + base + "\"") != std::string::npos;
             if (named && needs.insert(name).second) todo.push_back(name);

@@ -19,9 +19,10 @@
 #include "abinitio/DemoRunner.h"
 #include "abinitio/Headless.h"
 #include "abinitio/VecMat.h"
-#include "common/Cube.h"
+#include "kit/Cube.h"
 
 using namespace abinitio;
+using namespace abinitio::kit;
 
 namespace {
 

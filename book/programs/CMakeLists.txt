@@ -6,7 +6,7 @@ set(BOOK_PROGRAM_TARGETS "")
 foreach(source ${BOOK_PROGRAM_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(book-${name} ${source})
-  target_link_libraries(book-${name} PRIVATE abinitio_gl)
+  target_link_libraries(book-${name} PRIVATE abinitio_app)
   set_target_properties(book-${name} PROPERTIES OUTPUT_NAME ${name}
                         RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/book/programs)
   # Sec. 2.3 prints a comment ending in a backslash (it continues onto a blank line, harmlessly);

@@ -67,9 +67,9 @@ TEST(Events, LoadNamesAMissingFile) {
 TEST(Events, KeyNames) {
     EXPECT_EQ(KeyFromName("a"), 'A');
     EXPECT_EQ(KeyFromName("7"), '7');
-    EXPECT_EQ(KeyFromName("F1"), 290);   // GLFW_KEY_F1
-    EXPECT_EQ(KeyFromName("f12"), 301);  // GLFW_KEY_F12
-    EXPECT_EQ(KeyFromName("Tab"), 258);  // GLFW_KEY_TAB
+    EXPECT_EQ(KeyFromName("F1"), Key::F1);
+    EXPECT_EQ(KeyFromName("f12"), Key::F12);
+    EXPECT_EQ(KeyFromName("Tab"), Key::Tab);
     EXPECT_EQ(KeyFromName("pageup"), 266);
     EXPECT_EQ(KeyFromName("F13"), -1);
     EXPECT_EQ(KeyFromName("nonsense"), -1);

@@ -5,10 +5,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../../demos/common/Letter.h"
+#include "kit/Letter.h"
 #include "Harness.h"
 
 namespace abinitio::test {
+using namespace abinitio::kit;
 namespace {
 
 // Window position (pixels, y up) of a clip-space point.

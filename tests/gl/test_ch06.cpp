@@ -5,10 +5,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../../demos/common/Letter.h"
+#include "kit/Letter.h"
 #include "Harness.h"
 
 namespace abinitio::test {
+using namespace abinitio::kit;
 namespace {
 
 float SegmentDistance6(vec2 p, vec2 a, vec2 b) {

@@ -6,15 +6,16 @@
 #include <cmath>
 #include <map>
 
-#include "../../demos/common/Cube.h"
+#include "kit/Cube.h"
 #include "CubeProbes.h"
 #include "abinitio/Camera.h"
 
 namespace abinitio::test {
+using namespace abinitio::kit;
 namespace {
 
 using namespace probes;
-using namespace abinitio::cube;
+using namespace abinitio::kit::cube;
 
 constexpr int W = 512, H = 256;  // square viewports of 256 x 256
 

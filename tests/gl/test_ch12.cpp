@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "../../demos/common/Cube.h"
+#include "kit/Cube.h"
 #include "Harness.h"
 #include "abinitio/Camera.h"
 #include "abinitio/Embedded.h"
@@ -21,6 +21,7 @@
 #include "abinitio/Texture.h"
 
 namespace abinitio::test {
+using namespace abinitio::kit;
 namespace {
 
 constexpr int kSize = 400;

@@ -8,11 +8,12 @@
 #include <memory>
 #include <vector>
 
-#include "../../demos/common/Torus.h"
+#include "kit/Torus.h"
 #include "Harness.h"
 #include "abinitio/Camera.h"
 
 namespace abinitio::test {
+using namespace abinitio::kit;
 namespace {
 
 constexpr int kSize = 256;
@@ -93,7 +94,7 @@ PROBE_TEST("wireframe", LinesLieOnProjectedEdgesOverShadedInteriors) {
     // Every edge's midpoint, projected with the demo's camera, is on a line in the lines-only picture.
     std::vector<vec3> points, normals;
     std::vector<int3> triangles;
-    ch20::Torus(24, 12, 1, .4f, points, normals, triangles);
+    Torus(24, 12, 1, .4f, points, normals, triangles);
     Camera camera(kSize, kSize, vec3(35, 20, 0), vec3(0, 0, -6), 30);
     int onLine = 0, edges = 0;
     for (const int3 &t : triangles)

@@ -178,7 +178,7 @@ TEST(Runner, TabCyclesVariants) {
     DemoRunner runner;
     ASSERT_TRUE(runner.Start(*FindDemo("chessboard"), "", 16, 16, &error)) << error;
     Event tab;
-    tab.key = 258;  // GLFW_KEY_TAB
+    tab.key = Key::Tab;
     std::vector<std::string> seen;
     for (int i = 0; i < 4; i++) {
         runner.Dispatch(tab);

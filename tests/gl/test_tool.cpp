@@ -254,7 +254,7 @@ TEST(ToolNew, FromADemoShipsItsSourceHelpersAndShaders) {
         << "no commands shown: " << r.output;
     std::string demo = Slurp(cube + "/demos/ch12_textured_cube.cpp");
     EXPECT_NE(demo.find(".id = \"textured-cube\""), std::string::npos);
-    EXPECT_FALSE(Slurp(cube + "/demos/common/Cube.h").empty()) << "the helper it includes is missing";
+    EXPECT_FALSE(Slurp(cube + "/demos/kit/Cube.h").empty()) << "the helper it includes is missing";
     EXPECT_NE(Slurp(cube + "/CMakeLists.txt").find("find_package(abinitio REQUIRED"), std::string::npos);
     EXPECT_NE(Slurp(cube + "/main.cpp").find("abinitio::Main(argc, argv)"), std::string::npos);
     std::string test = Slurp(cube + "/test.cpp");

@@ -31,7 +31,7 @@ echo "== abinitio new"
 "$P/bin/abinitio" new "$TMP/book" --book
 "$P/bin/abinitio" new "$TMP/cube" --from textured-cube
 "$P/bin/abinitio" new "$TMP/mine"
-test -f "$TMP/cube/demos/common/Cube.h"
+test -f "$TMP/cube/demos/kit/Cube.h"
 echo "keep me" > "$TMP/mine/notes.txt"
 if "$P/bin/abinitio" new "$TMP/mine" 2> refused.txt; then echo "FAIL: a non-empty folder was written to"; exit 1; fi
 grep -q "not empty" refused.txt && test "$(cat "$TMP/mine/notes.txt")" = "keep me"

@@ -1,6 +1,5 @@
 #include "abinitio/Events.h"
 
-#include <GLFW/glfw3.h>  // key codes only; core does not link GLFW
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -16,20 +15,20 @@ namespace abinitio {
 int KeyFromName(const std::string &name) {
     if (name.size() == 1) {
         char c = char(std::toupper(static_cast<unsigned char>(name[0])));
-        if ((c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9')) return c;  // GLFW uses ASCII here
+        if ((c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9')) return c;  // ASCII, as GLFW
         if (c == '=' || c == '-' || c == ',' || c == '.' || c == '/' || c == '[' || c == ']') return c;
     }
     static const std::map<std::string, int> named = {
-        {"space", GLFW_KEY_SPACE},         {"tab", GLFW_KEY_TAB},      {"enter", GLFW_KEY_ENTER},
-        {"escape", GLFW_KEY_ESCAPE},       {"up", GLFW_KEY_UP},        {"down", GLFW_KEY_DOWN},
-        {"left", GLFW_KEY_LEFT},           {"right", GLFW_KEY_RIGHT},  {"pageup", GLFW_KEY_PAGE_UP},
-        {"pagedown", GLFW_KEY_PAGE_DOWN},  {"home", GLFW_KEY_HOME},    {"end", GLFW_KEY_END},
-        {"backspace", GLFW_KEY_BACKSPACE}, {"delete", GLFW_KEY_DELETE}};
+        {"space", Key::Space},         {"tab", Key::Tab},      {"enter", Key::Enter},
+        {"escape", Key::Escape},       {"up", Key::Up},        {"down", Key::Down},
+        {"left", Key::Left},           {"right", Key::Right},  {"pageup", Key::PageUp},
+        {"pagedown", Key::PageDown},  {"home", Key::Home},    {"end", Key::End},
+        {"backspace", Key::Backspace}, {"delete", Key::Delete}};
     std::string lower = name;
     for (char &c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
     if (lower.size() >= 2 && lower[0] == 'f' && std::isdigit(static_cast<unsigned char>(lower[1]))) {
         int n = std::atoi(lower.c_str() + 1);
-        if (n >= 1 && n <= 12) return GLFW_KEY_F1 + n - 1;
+        if (n >= 1 && n <= 12) return Key::F1 + n - 1;
     }
     auto it = named.find(lower);
     return it == named.end() ? -1 : it->second;

@@ -1,13 +1,10 @@
 #include "abinitio/Draw.h"
 
-#include <GLFW/glfw3.h>
-#include <epoxy/egl.h>
-
 #include <algorithm>
 #include <cstddef>
 #include <cstdio>
-#include <map>
-#include <memory>
+
+#include "abinitio/ContextResources.h"
 
 namespace abinitio {
 
@@ -160,19 +157,6 @@ private:
     GLboolean blend = GL_FALSE;
 };
 
-// Identifies the current context: the headless EGL one, else the GLFW window's.
-void *CurrentContextKey() {
-    if (void *egl = eglGetCurrentContext()) return egl;
-    return glfwGetCurrentContext();
-}
-
-// One Drawer per context. Never destroyed at exit: by then the contexts (which free their objects)
-// may be gone, and deleting GL names without them is unsafe.
-std::map<void *, std::unique_ptr<Drawer>> &Drawers() {
-    static auto *drawers = new std::map<void *, std::unique_ptr<Drawer>>;
-    return *drawers;
-}
-
 }  // namespace
 
 // ---------------------------------------------------------------- Drawer
@@ -298,19 +282,10 @@ void Drawer::Release() {
 
 // ---------------------------------------------------------------- the current context's Drawer
 
-Drawer &CurrentDrawer() {
-    std::unique_ptr<Drawer> &d = Drawers()[CurrentContextKey()];
-    if (!d) d = std::make_unique<Drawer>();
-    return *d;
-}
+Drawer &CurrentDrawer() { return CurrentResources().Get<Drawer>(); }
 
 // Deletes the current context's objects and forgets its Drawer.
-void ReleaseDrawResources() {
-    auto it = Drawers().find(CurrentContextKey());
-    if (it == Drawers().end()) return;
-    it->second->Release();
-    Drawers().erase(it);
-}
+void ReleaseDrawResources() { CurrentDrawer().Release(); }
 
 // The free functions below forward to the current context's Drawer.
 void SetDrawViewport(int width, int height) { CurrentDrawer().SetViewport(width, height); }

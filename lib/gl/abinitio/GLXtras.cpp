@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "abinitio/ContextResources.h"
 #include "abinitio/FileCheck.h"
 
 namespace abinitio {
@@ -25,7 +26,11 @@ struct ProgramCache {
     std::unordered_map<std::string, GLint> uniforms, attributes;
     std::set<std::string> reported;
 };
-std::map<GLuint, ProgramCache> caches;
+// Per context (program names are per context), by program.
+struct LocationCaches {
+    std::map<GLuint, ProgramCache> programs;
+};
+std::map<GLuint, ProgramCache> &Caches() { return CurrentResources().Get<LocationCaches>().programs; }
 
 void Report(const std::string &message) {
     lastError = message;
@@ -124,7 +129,7 @@ GLuint CompileShaderViaFile(const char *filename, GLint type) {
 GLuint LinkProgram(GLuint vs, GLuint tcs, GLuint tes, GLuint gs, GLuint ps) {
     if (!vs || !ps) return 0;
     GLuint program = glCreateProgram();
-    caches.erase(program);  // a new program may reuse a deleted one's id
+    Caches().erase(program);  // a new program may reuse a deleted one's id
     for (GLuint s : {vs, tcs, tes, gs, ps})
         if (s) glAttachShader(program, s);
     glLinkProgram(program);
@@ -183,14 +188,14 @@ GLuint LinkProgramViaFile(const char *vertexFile, const char *pixelFile) {
 }
 
 void DeleteProgram(GLuint program) {
-    caches.erase(program);
+    Caches().erase(program);
     if (program) glDeleteProgram(program);
 }
 
 // Looks a name up once per program; reports a missing one once.
 static GLint CachedLocation(GLuint program, const char *name, bool uniform) {
     if (!program || !name) return -1;
-    ProgramCache &cache = caches[program];
+    ProgramCache &cache = Caches()[program];
     auto &table = uniform ? cache.uniforms : cache.attributes;
     auto it = table.find(name);
     if (it != table.end()) return it->second;

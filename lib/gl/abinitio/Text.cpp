@@ -1,8 +1,5 @@
 #include "abinitio/Text.h"
 
-#include <epoxy/egl.h>
-// epoxy first: GLFW must not pull in its own GL header (GLFW_INCLUDE_NONE is defined for this library).
-#include <GLFW/glfw3.h>
 #include <ft2build.h>
 #include FT_FREETYPE_H
 #include <unistd.h>
@@ -17,6 +14,7 @@
 #include <vector>
 
 #include "abinitio/Camera.h"
+#include "abinitio/ContextResources.h"
 #include "abinitio/Texture.h"
 
 namespace abinitio {
@@ -58,27 +56,8 @@ struct ContextText {
     std::string currentFile;                                             // "" until first needed
 };
 
-// A key for the current GL context: headless and GLFW-on-EGL contexts are EGL; otherwise GLFW's (GLX).
-void *CurrentContextKey() {
-    EGLContext egl = eglGetCurrentContext();
-    if (egl != EGL_NO_CONTEXT) return egl;
-    return glfwGetCurrentContext();
-}
-
-// Every context's text state. Never freed: at exit there may be no context to delete GL objects in.
-std::map<void *, ContextText *> &Contexts() {
-    static auto *contexts = new std::map<void *, ContextText *>;
-    return *contexts;
-}
-
 // The text state of the current context, or nullptr if no context is current.
-ContextText *CurrentText() {
-    void *key = CurrentContextKey();
-    if (!key) return nullptr;
-    ContextText *&text = Contexts()[key];
-    if (!text) text = new ContextText;
-    return text;
-}
+ContextText *CurrentText() { return ContextIsCurrent() ? &CurrentResources().Get<ContextText>() : nullptr; }
 
 // The text program of the current context, compiled on first use (0 if it fails or there is no context).
 GLuint TextProgram() {
@@ -524,11 +503,7 @@ void Number(vec3 p, const mat4 &fullview, int n, vec3 color, float size) {
 }
 
 void ReleaseTextResources() {
-    void *key = CurrentContextKey();
-    auto it = Contexts().find(key);
-    if (!key || it == Contexts().end()) return;
-    delete it->second;
-    Contexts().erase(it);
+    if (ContextText *text = CurrentText()) *text = ContextText();
 }
 
 }  // namespace abinitio

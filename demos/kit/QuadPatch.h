@@ -11,7 +11,7 @@
 #include "abinitio/Events.h"
 #include "abinitio/GLObjects.h"
 
-namespace abinitio {
+namespace abinitio::kit {
 
 class QuadPatch {
 public:
@@ -69,4 +69,4 @@ private:
     Query query;
 };
 
-}  // namespace abinitio
+}  // namespace abinitio::kit

@@ -11,6 +11,8 @@
 
 namespace abinitio {
 
+struct DemoInfo;
+
 // A demo: callbacks the app calls with a current GL context. Sizes and mouse positions are
 // framebuffer pixels, origin at the lower left, whatever the window's content scale.
 class Demo {
@@ -25,7 +27,7 @@ public:
     virtual void MouseButton(float x, float y, int button, bool down, int mods) {}
     virtual void MouseMove(float x, float y, int mods) {}
     virtual void MouseWheel(float spin, int mods) {}
-    // A key was pressed (or repeats); key is a GLFW key code ('A'..'Z', '0'..'9', GLFW_KEY_*).
+    // A key was pressed (or repeats); key is a Key code ('A'..'Z', '0'..'9', '=', Key::Up, ...).
     virtual void Key(int key, int mods) {}
     // The variant changed while running (Variant() already holds the new one).
     virtual void VariantChanged() {}
@@ -43,6 +45,9 @@ public:
     int Width() const { return width; }
     int Height() const { return height; }
     const std::string &Variant() const { return variant; }
+    // Whether the current variant is name. name must be one the demo registers ("" for the
+    // default): a misspelt name would silently never run, so it stops the program, naming both.
+    bool VariantIs(const std::string &name) const;
     const std::string &Error() const { return error; }
 
 protected:
@@ -58,6 +63,7 @@ private:
     double now = 0;
     int width = 0, height = 0;
     std::string variant, error;
+    const DemoInfo *info = nullptr;  // set by the runner; VariantIs checks names against it
 };
 
 enum class Profile { Core, Compatibility };

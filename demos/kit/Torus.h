@@ -6,7 +6,7 @@
 
 #include "abinitio/VecMat.h"
 
-namespace abinitio::ch20 {
+namespace abinitio::kit {
 
 // A torus about the y axis (ring radius R, tube radius r): slices around the ring, stacks around the
 // tube, exact unit normals, triangles counter-clockwise seen from outside, seams shared (closed mesh).
@@ -29,4 +29,4 @@ inline void Torus(int slices, int stacks, float R, float r, std::vector<vec3> &p
         }
 }
 
-}  // namespace abinitio::ch20
+}  // namespace abinitio::kit

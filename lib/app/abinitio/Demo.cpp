@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 namespace abinitio {
@@ -11,6 +12,15 @@ bool DemoInfo::HasVariant(const std::string &name) const {
     for (const Variant &v : variants)
         if (v.name == name) return true;
     return false;
+}
+
+bool Demo::VariantIs(const std::string &name) const {
+    if (info && !info->HasVariant(name)) {
+        std::fprintf(stderr, "abinitio: demo '%s' asks for variant '%s', which it does not register\n",
+                     info->id.c_str(), name.c_str());
+        std::abort();
+    }
+    return variant == name;
 }
 
 static std::vector<DemoInfo> &Table() {

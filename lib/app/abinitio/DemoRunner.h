@@ -4,15 +4,10 @@
 #include <memory>
 #include <string>
 
+#include "abinitio/ContextResources.h"  // DefaultFramebuffer
 #include "abinitio/Demo.h"
 
 namespace abinitio {
-
-// The framebuffer demos draw into when they mean "the screen": 0 in a window, an FBO headless.
-GLuint DefaultFramebuffer();
-void SetDefaultFramebuffer(GLuint fbo);
-// Binds DefaultFramebuffer() for drawing, e.g. after rendering into a demo's own FBO.
-void BindDefaultFramebuffer();
 
 class DemoRunner {
 public:

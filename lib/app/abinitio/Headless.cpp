@@ -5,9 +5,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "abinitio/ContextResources.h"
 #include "abinitio/DemoRunner.h"
-#include "abinitio/Draw.h"
-#include "abinitio/Text.h"
 
 namespace abinitio {
 
@@ -16,6 +15,9 @@ namespace {
 struct HeadlessContext {
     EGLDisplay display = EGL_NO_DISPLAY;
     EGLContext context = EGL_NO_CONTEXT;
+    // Draw's and Text's programs, fonts, location cache, default framebuffer of this context.
+    // Never freed at exit unless released: by then EGL may be gone.
+    ContextResources *resources = nullptr;
 };
 
 EGLDisplay sharedDisplay = EGL_NO_DISPLAY;
@@ -76,11 +78,13 @@ bool MakeHeadlessContextCurrent(Profile profile, std::string *error) {
             return false;
         }
         hc.display = d;
+        hc.resources = new ContextResources;
     }
     if (!eglMakeCurrent(hc.display, EGL_NO_SURFACE, EGL_NO_SURFACE, hc.context)) {
         if (error) *error = "cannot make the headless OpenGL context current";
         return false;
     }
+    SetCurrentResources(hc.resources);
     return true;
 }
 
@@ -89,11 +93,9 @@ void ReleaseHeadlessContexts() {
     eglMakeCurrent(sharedDisplay, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     for (HeadlessContext &hc : contexts) {
         if (hc.context == EGL_NO_CONTEXT) continue;
-        // Forget this context's fonts and Draw programs first: a later context may get the same handle.
-        if (eglMakeCurrent(hc.display, EGL_NO_SURFACE, EGL_NO_SURFACE, hc.context)) {
-            ReleaseTextResources();
-            ReleaseDrawResources();
-        }
+        // Its fonts and programs go while it is current; a later context may reuse their names.
+        if (eglMakeCurrent(hc.display, EGL_NO_SURFACE, EGL_NO_SURFACE, hc.context)) delete hc.resources;
+        SetCurrentResources(nullptr);
         eglMakeCurrent(hc.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         eglDestroyContext(hc.display, hc.context);
         hc = HeadlessContext();

@@ -9,7 +9,7 @@
 #include "abinitio/GLObjects.h"
 #include "abinitio/VecMat.h"
 
-namespace abinitio {
+namespace abinitio::kit {
 
 class PatchRenderer {
 public:
@@ -125,4 +125,4 @@ private:
     std::vector<GLsizei> counts;
 };
 
-}  // namespace abinitio
+}  // namespace abinitio::kit

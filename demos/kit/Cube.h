@@ -8,7 +8,7 @@
 #include "abinitio/MeshBasics.h"
 #include "abinitio/VecMat.h"
 
-namespace abinitio::cube {
+namespace abinitio::kit::cube {
 
 // The 8 corners, the book's {l,b,n}, {l,b,f}, ... with left, bottom, near = -1 and right, top,
 // far = 1: the cube spans [-1, 1] on every axis, and corner i has x from bit 2, y from bit 1 and
@@ -62,4 +62,4 @@ inline std::vector<int3> FacetedTriangles() {
     return tris;
 }
 
-}  // namespace abinitio::cube
+}  // namespace abinitio::kit::cube

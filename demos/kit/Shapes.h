@@ -7,7 +7,7 @@
 
 #include "abinitio/VecMat.h"
 
-namespace abinitio::shapes {
+namespace abinitio::kit::shapes {
 
 struct Geometry {
     std::vector<vec3> points;
@@ -82,4 +82,4 @@ inline Geometry Cylinder(float radius, float y0, float y1, int slices = 24) {
     return g;
 }
 
-}  // namespace abinitio::shapes
+}  // namespace abinitio::kit::shapes

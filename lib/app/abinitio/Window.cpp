@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "abinitio/Clock.h"
+#include "abinitio/ContextResources.h"
 #include "abinitio/DebugText.h"
 #include "abinitio/DemoRunner.h"
 #include "abinitio/Draw.h"
@@ -19,12 +20,27 @@
 
 namespace abinitio {
 
+// Demos get GLFW's key codes unchanged: the Key names (Events.h) must be GLFW's values.
+static_assert(Key::Space == GLFW_KEY_SPACE && Key::Escape == GLFW_KEY_ESCAPE && Key::Enter == GLFW_KEY_ENTER &&
+              Key::Tab == GLFW_KEY_TAB && Key::Backspace == GLFW_KEY_BACKSPACE && Key::Delete == GLFW_KEY_DELETE &&
+              Key::Right == GLFW_KEY_RIGHT && Key::Left == GLFW_KEY_LEFT && Key::Down == GLFW_KEY_DOWN &&
+              Key::Up == GLFW_KEY_UP && Key::PageUp == GLFW_KEY_PAGE_UP && Key::PageDown == GLFW_KEY_PAGE_DOWN &&
+              Key::Home == GLFW_KEY_HOME && Key::End == GLFW_KEY_END && Key::F1 == GLFW_KEY_F1 &&
+              Key::F12 == GLFW_KEY_F12 && Key::KeypadSubtract == GLFW_KEY_KP_SUBTRACT &&
+              Key::KeypadAdd == GLFW_KEY_KP_ADD && Key::LeftShift == GLFW_KEY_LEFT_SHIFT &&
+              Key::LeftControl == GLFW_KEY_LEFT_CONTROL && Key::RightShift == GLFW_KEY_RIGHT_SHIFT &&
+              Key::RightControl == GLFW_KEY_RIGHT_CONTROL);
+static_assert(ModShift == GLFW_MOD_SHIFT && ModControl == GLFW_MOD_CONTROL && ModAlt == GLFW_MOD_ALT);
+static_assert(MouseLeft == GLFW_MOUSE_BUTTON_LEFT && MouseRight == GLFW_MOUSE_BUTTON_RIGHT &&
+              MouseMiddle == GLFW_MOUSE_BUTTON_MIDDLE);
+
 namespace {
 
 // One window per GL profile, made when first needed; switching profiles hides one and shows the
 // other (never destroys a window mid-run, so no callback or GL resource outlives its window).
 struct App {
     GLFWwindow *windows[2] = {nullptr, nullptr};  // indexed by Profile
+    std::unique_ptr<ContextResources> resources[2];  // each window's context's, current with it
     GLFWwindow *window = nullptr;                 // the one showing
     Profile profile = Profile::Core;
     DemoRunner runner;
@@ -48,16 +64,24 @@ void GlfwError(int code, const char *description) {
     std::fprintf(stderr, "GLFW error 0x%x: %s\n", code, description);
 }
 
+// Makes the window's context current, and with it the library's resources for that context.
+void MakeCurrent(Profile profile) {
+    glfwMakeContextCurrent(app->windows[int(profile)]);
+    SetCurrentResources(app->resources[int(profile)].get());
+}
+
 // Deletes what the library keeps per context (overlay text, Draw's and Text's programs) while that
 // window's context is current, then the window.
-void CloseWindow(GLFWwindow *w) {
+void CloseWindow(Profile profile) {
+    GLFWwindow *&w = app->windows[int(profile)];
     if (!w) return;
-    glfwMakeContextCurrent(w);
-    if (w == app->windows[int(Profile::Core)]) app->helpWriter.reset();
-    ReleaseDrawResources();
-    ReleaseTextResources();
+    MakeCurrent(profile);
+    if (profile == Profile::Core) app->helpWriter.reset();
+    app->resources[int(profile)].reset();
+    SetCurrentResources(nullptr);
     glfwMakeContextCurrent(nullptr);
     glfwDestroyWindow(w);
+    w = nullptr;
 }
 
 // Opens a window with a context of the profile: core 4.5 forward-compatible, else 4.1, else 3.3.
@@ -144,7 +168,8 @@ bool ShowWindowFor(Profile profile, int width, int height) {
     if (!w) {
         if (previous) glfwGetWindowSize(previous, &width, &height);
         if (!(w = OpenWindow(profile, width, height))) return false;
-        glfwMakeContextCurrent(w);
+        app->resources[int(profile)] = std::make_unique<ContextResources>();
+        MakeCurrent(profile);
         glfwSwapInterval(app->swapInterval);
         EnableDebugOutput();
         InstallCallbacks(w);
@@ -161,7 +186,7 @@ bool ShowWindowFor(Profile profile, int width, int height) {
     app->window = w;
     app->profile = profile;
     app->lastTitle.clear();
-    glfwMakeContextCurrent(w);
+    MakeCurrent(profile);
     return true;
 }
 
@@ -433,7 +458,7 @@ int RunWindow(const WindowOptions &options) {
     }
     if (options.seconds > 0) std::printf("frames: %d in %.2f s\n", drawn, elapsed());
     state.runner.Stop();
-    for (GLFWwindow *w : state.windows) CloseWindow(w);
+    for (Profile p : {Profile::Core, Profile::Compatibility}) CloseWindow(p);
     glfwTerminate();
     app = nullptr;
     return code;

@@ -1,15 +1,9 @@
 #include "abinitio/DemoRunner.h"
 
-#include <GLFW/glfw3.h>  // key codes
 
 #include "abinitio/Draw.h"
 
 namespace abinitio {
-
-static GLuint defaultFramebuffer = 0;
-GLuint DefaultFramebuffer() { return defaultFramebuffer; }
-void SetDefaultFramebuffer(GLuint fbo) { defaultFramebuffer = fbo; }
-void BindDefaultFramebuffer() { glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebuffer); }
 
 // Returns the context to OpenGL's defaults for the state demos commonly change, so one demo's
 // settings (depth test, culling, blending...) never leak into the next one on the same context.
@@ -45,6 +39,7 @@ bool DemoRunner::Start(const DemoInfo &info, const std::string &variant, int wid
     if (info.profile == Profile::Core) ResetGLState();
     current = info.create();
     current->variant = variant;
+    current->info = &info;
     current->width = width > 0 ? width : 1;
     current->height = height > 0 ? height : 1;
     SetDrawViewport(current->width, current->height);  // Draw's screen maths must not query GL_VIEWPORT
@@ -96,7 +91,7 @@ void DemoRunner::Dispatch(const Event &e) {
             current->MouseWheel(e.spin, e.mods);
             break;
         case EventType::Key:
-            if (e.key == GLFW_KEY_TAB && !information->variants.empty())
+            if (e.key == Key::Tab && !information->variants.empty())
                 StepVariant(e.mods & ModShift ? -1 : 1);
             else
                 current->Key(e.key, e.mods);

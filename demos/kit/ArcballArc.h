@@ -9,7 +9,7 @@
 #include "abinitio/Arcball.h"
 #include "abinitio/Draw.h"
 
-namespace abinitio {
+namespace abinitio::kit {
 
 inline const vec3 arcballArcColor(1, .8f, 0);
 
@@ -24,4 +24,4 @@ inline void DrawArcballArc(const Arcball &arcball, int width, int height) {
     Disk(arc.back(), 10, arcballArcColor, 1, true);
 }
 
-}  // namespace abinitio
+}  // namespace abinitio::kit

@@ -23,7 +23,7 @@
 #include "abinitio/MeshBasics.h"
 #include "abinitio/VecMat.h"
 
-namespace abinitio::letter {
+namespace abinitio::kit::letter {
 
 // The outline's corners in graph-paper units (the letter is 4 wide and 5 tall).
 inline const vec2 points[] = {{0, 0}, {1, 0}, {1, 2}, {3, 2}, {3, 3}, {1, 3}, {1, 4}, {4, 4}, {4, 5}, {0, 5}};
@@ -87,4 +87,4 @@ inline bool ColorAt(const std::vector<vec2> &pts, vec2 p, vec3 *color = nullptr)
     return false;
 }
 
-}  // namespace abinitio::letter
+}  // namespace abinitio::kit::letter

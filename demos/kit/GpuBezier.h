@@ -13,7 +13,7 @@
 #include "abinitio/GLObjects.h"
 #include "abinitio/Texture.h"  // FindAsset
 
-namespace abinitio {
+namespace abinitio::kit {
 
 // The book's default control points (sec. 18.7): a grid in x, y with the boundary raised to z = .5.
 inline BezierPatch DefaultGpuPatch() {
@@ -178,4 +178,4 @@ private:
     bool lod = false;  // the control shader sets the levels
 };
 
-}  // namespace abinitio
+}  // namespace abinitio::kit
