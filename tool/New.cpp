@@ -95,7 +95,7 @@ std::string DemoFile(const std::string &id) {
     return "";
 }
 
-// The files a demo source needs besides the library: the demos/common headers it includes (and
+// The files a demo source needs besides the library: the demos/kit headers it includes (and
 // theirs), and the shaders and data it names in quotes.
 std::set<std::string> Needs(const std::string &file) {
     std::set<std::string> needs;
