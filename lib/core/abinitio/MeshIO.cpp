@@ -1,13 +1,10 @@
-// MeshIO.cpp: STL and OBJ readers and writers. The readers load the whole file and parse it in one
-// pass with std::from_chars (correctly rounded, locale-free), without per-line allocations.
+// MeshIO.cpp: the STL reader and writer and the OBJ writer; the OBJ reader is ObjReader.cpp. Binary
+// STL is read in pieces straight into the output arrays; welding, when asked for, hashes the 12 bytes
+// of each point into a flat table as the file is read.
 #include "abinitio/MeshIO.h"
 
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <atomic>
 #include <bit>
 #include <cerrno>
@@ -17,80 +14,17 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
-#include <new>
 #include <string_view>
 
-#include "abinitio/FileCheck.h"
 #include "abinitio/MeshBasics.h"
-#include "abinitio/MeshTopology.h"
+#include "abinitio/MeshFile.h"
+#include "abinitio/ObjReader.h"
 
 namespace abinitio {
 
 namespace {
 
 static_assert(std::endian::native == std::endian::little, "binary STL is read with memcpy");
-
-// Sets *error to "file:line: message" (line 0 leaves the line out) and returns false.
-bool Fail(std::string *error, const std::string &filename, int line, std::string_view message) {
-    if (error) {
-        *error = filename;
-        if (line > 0) *error += ":" + std::to_string(line);
-        *error += ": ";
-        error->append(message);
-    }
-    return false;
-}
-
-// A whole file in memory. It is mapped rather than read: reading copies the bytes into fresh memory,
-// whose first touch costs more than the parse itself on large files. `data` points into the mapping,
-// or into `heap` for a small or transcoded file.
-struct FileBytes {
-    const char *data = "";
-    size_t size = 0;
-    std::unique_ptr<char[]> heap;
-    void *map = nullptr;
-    size_t mapSize = 0;
-    FileBytes() = default;
-    FileBytes(const FileBytes &) = delete;
-    FileBytes &operator=(const FileBytes &) = delete;
-    ~FileBytes() {
-        if (map) munmap(map, mapSize);
-    }
-};
-
-// Loads the whole of filename; false with a message for a missing, unreadable or non-regular file.
-bool ReadWholeFile(const std::string &filename, FileBytes &bytes, std::string *error) {
-    // O_NONBLOCK: a FIFO with no writer would otherwise block open() forever; fstat then refuses it.
-    int fd = open(filename.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-    if (fd < 0) return Fail(error, filename, 0, std::string("cannot open: ") + std::strerror(errno));
-    struct stat st {};
-    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-        close(fd);
-        const char *why = NotRegularReason(st.st_mode);
-        return Fail(error, filename, 0, why ? why : "cannot read its type");
-    }
-    bytes.size = size_t(st.st_size);
-    if (bytes.size >= (4u << 20)) {  // below a few MB, mapping costs more than it saves
-        void *m = mmap(nullptr, bytes.size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-        if (m != MAP_FAILED) {
-            close(fd);
-            bytes.map = m, bytes.mapSize = bytes.size, bytes.data = static_cast<const char *>(m);
-            return true;
-        }
-    }
-    // small files (or no mapping): an ordinary read
-    bytes.heap.reset(new char[bytes.size + 1]);
-    size_t got = 0;
-    while (got < bytes.size) {
-        ssize_t r = read(fd, bytes.heap.get() + got, bytes.size - got);
-        if (r <= 0) break;
-        got += size_t(r);
-    }
-    close(fd);
-    if (got != bytes.size) return Fail(error, filename, 0, "read error");
-    bytes.data = bytes.heap.get();
-    return true;
-}
 
 // Writes bytes to a temporary file beside filename, then renames it over filename: a reader of
 // filename never sees a half-written file, and a failed write leaves the old file alone.
@@ -108,96 +42,8 @@ bool WriteFileAtomically(const std::string &filename, const std::string &bytes, 
     return Fail(error, filename, 0, "cannot write: " + why);
 }
 
-// Space, tab and the rarer blanks; '\r' too, so CRLF files need no special case inside a line.
-inline bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-
-// The next blank-separated token of [p, end), advancing p past it; empty at the end of the line.
-inline std::string_view NextToken(const char *&p, const char *end) {
-    while (p < end && IsBlank(*p)) p++;
-    const char *b = p;
-    while (p < end && !IsBlank(*p)) p++;
-    return std::string_view(b, size_t(p - b));
-}
-
-// The token quoted for an error message, shortened so a megabyte of garbage stays one line.
-std::string Quote(std::string_view token) {
-    std::string s(token.substr(0, 40));
-    for (char &c : s)
-        if ((unsigned char)c < 32 || (unsigned char)c > 126) c = '?';
-    return "'" + s + (token.size() > 40 ? "...'" : "'");
-}
-
-// Parses a whole token as a finite float; on failure sets problem. Accepts a leading '+' and
-// forms like "2." and ".5" (std::from_chars takes neither a '+' nor hex without a prefix here).
-bool ParseFloat(std::string_view token, float &out, std::string &problem) {
-    const char *b = token.data(), *e = b + token.size();
-    if (b < e && *b == '+') b++;
-    if (b == e || *b == '+') {
-        problem = token.empty() ? "missing number" : "malformed number " + Quote(token);
-        return false;
-    }
-    auto [ptr, ec] = std::from_chars(b, e, out);
-    if (ec == std::errc::result_out_of_range && ptr == e) {
-        // from_chars refuses underflow too; a tiny value is fine as its nearest float (maybe 0)
-        double d = 0;
-        auto r = std::from_chars(b, e, d);
-        if (r.ec == std::errc() && std::fabs(d) < 1) {
-            out = float(d);
-            return true;
-        }
-        problem = "number out of range " + Quote(token);
-        return false;
-    }
-    if (ec != std::errc() || ptr != e) {
-        problem = "malformed number " + Quote(token);
-        return false;
-    }
-    if (!std::isfinite(out)) {
-        problem = "not a finite number " + Quote(token);
-        return false;
-    }
-    return true;
-}
-
-// Parses a whole token as an int (a leading '+' allowed).
-bool ParseInt(std::string_view token, int &out) {
-    const char *b = token.data(), *e = b + token.size();
-    if (b < e && *b == '+') b++;
-    if (b == e || *b == '+' || (*b == '-' && b + 1 < e && b[1] == '+')) return false;
-    auto [ptr, ec] = std::from_chars(b, e, out);
-    return ec == std::errc() && ptr == e;
-}
-
-// The whole rest of a line without surrounding blanks (a group or material name may hold spaces).
-std::string_view RestOfLine(const char *p, const char *end) {
-    while (p < end && IsBlank(*p)) p++;
-    while (end > p && IsBlank(end[-1])) end--;
-    return std::string_view(p, size_t(end - p));
-}
 
 // ---------------------------------------------------------------- STL
-
-// Fills points/normals (per-vertex facet normals) from a binary STL of n triangles.
-bool ParseBinarySTL(const FileBytes &bytes, uint32_t n, const std::string &filename,
-                    std::vector<vec3> &points, std::vector<vec3> &normals, std::string *error) {
-    points.resize(size_t(n) * 3);
-    normals.resize(size_t(n) * 3);
-    const char *rec = bytes.data + 84;
-    for (uint32_t t = 0; t < n; t++, rec += 50) {
-        float f[12];
-        std::memcpy(f, rec, sizeof(f));
-        for (float x : f)
-            if (!std::isfinite(x))
-                return Fail(error, filename, 0,
-                            "triangle " + std::to_string(t + 1) + " has a non-finite number");
-        vec3 *p = &points[size_t(t) * 3];
-        p[0] = vec3(f + 3), p[1] = vec3(f + 6), p[2] = vec3(f + 9);
-        vec3 nrm(f);
-        if (nrm == vec3(0, 0, 0)) nrm = TriangleNormal(p[0], p[1], p[2]);
-        normals[size_t(t) * 3] = normals[size_t(t) * 3 + 1] = normals[size_t(t) * 3 + 2] = nrm;
-    }
-    return true;
-}
 
 // Fills points/normals from ASCII STL text: one or more "solid ... endsolid" blocks of
 // "facet normal n n n / outer loop / vertex x y z (x3) / endloop / endfacet".
@@ -268,295 +114,153 @@ void AppendFloat(std::string &out, float f) {
     out.append(buf, r.ptr);
 }
 
-// ---------------------------------------------------------------- OBJ
-
-// One distinct corner triplet (0-based v, vt, vn; -1 when absent or not wanted), chained per point.
-struct CornerKey {
-    int v, vt, vn, next;
-};
-
-// The largest index of one kind seen so far and the line of its first use, for range errors that
-// can only be judged at the end (a positive index may refer to an element defined further down).
-struct IndexUse {
-    int largest = -1, line = 0;
-};
-
-// The OBJ parser's state; Parse does the work, one line at a time.
-struct ObjParser {
-    const std::string &filename;
-    bool wantNormals, wantUvs;
-    ObjInfo *info;
-    std::string *error;
-
-    std::vector<vec3> positions, fileNormals;
-    std::vector<vec2> fileUvs;
-    std::vector<int> head;        // per point: first CornerKey index, or -1
-    std::vector<CornerKey> keys;  // one per output vertex
-    std::vector<int3> triangles;
-    std::vector<int> face;  // the current face's vertices; reused, so no allocation per line
-    IndexUse uses[3];       // v, vt, vn
-    int maxIndex = 0;       // no file of this size can define more elements (a "v" line takes 8 bytes)
-    int nFaces = 0;
-    std::string problem;
-
-    // Resolves one index token against count elements so far: 1-based, or negative (relative).
-    bool Resolve(std::string_view token, int count, int kind, int line, int &index) {
-        static const char *names[3] = {"vertex", "texture", "normal"};
-        int i;
-        if (!ParseInt(token, i)) {
-            problem = std::string("malformed ") + names[kind] + " index " + Quote(token);
-            return false;
-        }
-        if (i == 0) {
-            problem = std::string(names[kind]) + " index 0 (OBJ indices start at 1)";
-            return false;
-        }
-        if (i < 0) {
-            if (-int64_t(i) > count) {
-                problem = std::string("relative ") + names[kind] + " index " + std::to_string(i) +
-                          " but only " + std::to_string(count) + " defined so far";
-                return false;
-            }
-            index = count + i;
-            return true;
-        }
-        index = i - 1;
-        if (kind == 0 && index >= count && index > maxIndex) {
-            // refused at once (it would size the per-point table): no file this small holds that many
-            problem = std::string(names[kind]) + " index " + std::to_string(i) + " out of range";
-            return false;
-        }
-        if (index > uses[kind].largest) uses[kind] = {index, line};
-        return true;
+// Reads exactly `bytes` bytes at `offset`; false on an error or a short file.
+bool ReadAt(int fd, char *to, size_t bytes, uint64_t offset) {
+    while (bytes > 0) {
+        ssize_t got = pread(fd, to, bytes, off_t(offset));
+        if (got < 0 && errno == EINTR) continue;
+        if (got <= 0) return false;
+        to += got, bytes -= size_t(got), offset += uint64_t(got);
     }
-
-    // The vertex for triplet (v, vt, vn), made on first sight.
-    int Vertex(int v, int vt, int vn) {
-        if (size_t(v) >= head.size()) head.resize(std::max(size_t(v) + 1, head.size() * 2), -1);
-        for (int k = head[v]; k >= 0; k = keys[k].next)
-            if (keys[k].vt == vt && keys[k].vn == vn) return k;
-        keys.push_back({v, vt, vn, head[v]});
-        return head[v] = int(keys.size()) - 1;
-    }
-
-    // An "f" line: corners v, v/vt, v//vn or v/vt/vn, fan-triangulated.
-    bool Face(const char *p, const char *e, int line) {
-        face.clear();
-        for (std::string_view tok = NextToken(p, e); !tok.empty(); tok = NextToken(p, e)) {
-            size_t s1 = tok.find('/');
-            std::string_view vs = tok.substr(0, s1), ts, ns;
-            if (s1 != std::string_view::npos) {
-                std::string_view rest = tok.substr(s1 + 1);
-                size_t s2 = rest.find('/');
-                ts = rest.substr(0, s2);
-                if (s2 != std::string_view::npos) {
-                    ns = rest.substr(s2 + 1);
-                    if (ns.empty() || ns.find('/') != std::string_view::npos) {
-                        problem = "malformed face corner " + Quote(tok);
-                        return false;
-                    }
-                }
-            }
-            int v, vt = -1, vn = -1;
-            if (!Resolve(vs, int(positions.size()), 0, line, v)) return false;
-            if (wantUvs && !ts.empty() && !Resolve(ts, int(fileUvs.size()), 1, line, vt)) return false;
-            if (wantNormals && !ns.empty() && !Resolve(ns, int(fileNormals.size()), 2, line, vn))
-                return false;
-            // an unwanted attribute is still checked for being a number, so garbage is not accepted
-            int dummy;
-            if ((!wantUvs && !ts.empty() && !ParseInt(ts, dummy)) ||
-                (!wantNormals && !ns.empty() && !ParseInt(ns, dummy))) {
-                problem = "malformed face corner " + Quote(tok);
-                return false;
-            }
-            face.push_back(Vertex(v, vt, vn));
-        }
-        if (face.size() < 3) {
-            problem = "face with " + std::to_string(face.size()) + " corner" + (face.size() == 1 ? "" : "s") +
-                      " (needs at least 3)";
-            return false;
-        }
-        for (size_t i = 1; i + 1 < face.size(); i++) triangles.push_back(int3(face[0], face[i], face[i + 1]));
-        nFaces++;
-        return true;
-    }
-
-    // Parses up to n floats of a v/vt/vn line into out; at least `need` must be present.
-    bool Floats(const char *p, const char *e, float *out, int need, int n) {
-        for (int i = 0; i < n; i++) {
-            std::string_view tok = NextToken(p, e);
-            if (tok.empty()) {
-                if (i >= need) return true;
-                problem = "expected " + std::to_string(need) + " numbers, found " + std::to_string(i);
-                return false;
-            }
-            if (!ParseFloat(tok, out[i], problem)) return false;
-        }
-        return true;  // further numbers (w, vertex colours) are ignored
-    }
-
-    // Starts a named range (group or material) at the current triangle, closing the previous one.
-    void StartRange(std::vector<ObjRange> &ranges, std::string_view name) {
-        if (!ranges.empty()) ranges.back().count = int(triangles.size()) - ranges.back().start;
-        if (!ranges.empty() && ranges.back().count == 0) ranges.pop_back();
-        ranges.push_back({std::string(name), int(triangles.size()), 0});
-    }
-
-    // An "mtllib" line: file names separated by blanks, "\ " standing for a space within a name.
-    void Mtllib(std::string_view rest) {
-        std::string name;
-        for (size_t i = 0; i <= rest.size(); i++) {
-            if (i == rest.size() || IsBlank(rest[i])) {
-                if (!name.empty()) info->mtllibs.push_back(name);
-                name.clear();
-            } else if (rest[i] == '\\' && i + 1 < rest.size() && rest[i + 1] == ' ') {
-                name += ' ', i++;
-            } else {
-                name += rest[i];
-            }
-        }
-    }
-
-    // Parses the text [data, data + size) line by line.
-    bool Parse(const char *data, size_t size) {
-        const char *p = data, *end = data + size;
-        for (int line = 1; p < end; line++) {
-            const char *eol = static_cast<const char *>(std::memchr(p, '\n', size_t(end - p)));
-            if (!eol) eol = end;
-            const char *e = eol, *next = eol < end ? eol + 1 : end;
-            std::string_view key = NextToken(p, e);
-            bool ok = true;
-            if (key.empty() || key[0] == '#') {
-            } else if (key == "v") {
-                float f[3];
-                ok = Floats(p, e, f, 3, 3);
-                if (ok) positions.push_back(vec3(f));
-            } else if (key == "f") {
-                ok = Face(p, e, line);
-            } else if (key == "vt") {
-                float f[2] = {0, 0};
-                ok = Floats(p, e, f, 1, 2);
-                if (ok) fileUvs.push_back(vec2(f));
-            } else if (key == "vn") {
-                float f[3];
-                ok = Floats(p, e, f, 3, 3);
-                if (ok) fileNormals.push_back(vec3(f));
-            } else if (info) {
-                if (key == "g")
-                    StartRange(info->groups, RestOfLine(p, e));
-                else if (key == "usemtl")
-                    StartRange(info->materials, RestOfLine(p, e));
-                else if (key == "mtllib")
-                    Mtllib(RestOfLine(p, e));
-                else if (key == "l")
-                    info->nLineStatements++;
-                else if (key == "p")
-                    info->nPointStatements++;
-            }
-            if (!ok) return Fail(error, filename, line, problem);
-            p = next;
-        }
-        if (info) {
-            for (auto *ranges : {&info->groups, &info->materials}) {
-                if (!ranges->empty()) ranges->back().count = int(triangles.size()) - ranges->back().start;
-                if (!ranges->empty() && ranges->back().count == 0) ranges->pop_back();
-            }
-        }
-        static const char *what[3] = {"vertex", "texture", "normal"};
-        size_t counts[3] = {positions.size(), fileUvs.size(), fileNormals.size()};
-        for (int k = 0; k < 3; k++)
-            if (uses[k].largest >= 0 && size_t(uses[k].largest) >= counts[k])
-                return Fail(error, filename, uses[k].line,
-                            std::string(what[k]) + " index " + std::to_string(uses[k].largest + 1) +
-                                " out of range (the file has " + std::to_string(counts[k]) + ")");
-        if (positions.empty()) return Fail(error, filename, 0, "no vertices ('v' lines): not an OBJ file?");
-        return true;
-    }
-};
-
-// Turns the bytes of a UTF-16 file (after its byte-order mark) into ASCII; false if any character is
-// not ASCII (a mesh file has no business holding one).
-bool Utf16ToAscii(FileBytes &bytes, bool bigEndian) {
-    size_t n = (bytes.size - 2) / 2;
-    std::unique_ptr<char[]> ascii(new char[n + 1]);
-    const unsigned char *u = reinterpret_cast<const unsigned char *>(bytes.data) + 2;
-    for (size_t i = 0; i < n; i++) {
-        unsigned code = bigEndian ? (u[2 * i] << 8 | u[2 * i + 1]) : (u[2 * i + 1] << 8 | u[2 * i]);
-        if (code > 127) return false;
-        ascii[i] = char(code);
-    }
-    ascii[n] = 0;
-    bytes.heap = std::move(ascii);
-    bytes.data = bytes.heap.get();
-    bytes.size = n;
     return true;
 }
 
-// ReadAsciiObj without the exception guard.
-bool ReadObjUnguarded(const std::string &filename, std::vector<vec3> &points, std::vector<int3> &triangles,
-                      std::vector<vec3> *normals, std::vector<vec2> *uvs, std::string *error, ObjInfo *info) {
+// An open STL file and what its size says it is.
+struct StlFile {
+    int fd = -1;
+    size_t size = 0;
+    uint32_t n = 0;  // the binary header's triangle count
+    bool binary = false;
+    StlFile() = default;
+    StlFile(const StlFile &) = delete;
+    ~StlFile() {
+        if (fd >= 0) close(fd);
+    }
+};
+
+// Opens an STL file and tells binary from ASCII by the size (84 + 50 n bytes, n from the header): the
+// size test comes first, since binary headers often begin with "solid" as well.
+bool OpenStl(const std::string &filename, StlFile &file, std::string *error) {
+    if (!OpenForReading(filename, file.fd, file.size, error)) return false;
+    if (file.size == 0) return Fail(error, filename, 0, "empty file");
+    char count[4];
+    if (file.size >= 84 && ReadAt(file.fd, count, 4, 80)) {
+        std::memcpy(&file.n, count, 4);
+        file.binary = 84 + 50 * uint64_t(file.n) == file.size;
+    }
+    if (file.binary && file.n == 0) return Fail(error, filename, 0, "binary STL with no triangles");
+    return true;
+}
+
+// Reads a file that is not binary STL as ASCII STL, or says why it is neither.
+bool ReadAsciiStl(const std::string &filename, std::vector<vec3> &points, std::vector<vec3> &normals,
+                  std::string *error) {
     FileBytes bytes;
     if (!ReadWholeFile(filename, bytes, error)) return false;
-    if (bytes.size == 0) return Fail(error, filename, 0, "empty file");
-    const unsigned char *u = reinterpret_cast<const unsigned char *>(bytes.data);
-    if (bytes.size >= 2 && ((u[0] == 0xFE && u[1] == 0xFF) || (u[0] == 0xFF && u[1] == 0xFE))) {
-        if (!Utf16ToAscii(bytes, u[0] == 0xFE))
-            return Fail(error, filename, 0, "UTF-16 text with non-ASCII characters is not supported");
-    }
-    const char *text = bytes.data;
-    size_t size = bytes.size;
-    if (size >= 3 && std::memcmp(text, "\xEF\xBB\xBF", 3) == 0) text += 3, size -= 3;  // UTF-8 mark
-    if (const void *nul = std::memchr(text, 0, size)) {
-        int line = 1 + int(std::count(text, static_cast<const char *>(nul), '\n'));
-        return Fail(error, filename, line, "binary data (a NUL byte), not a text OBJ file");
-    }
-    ObjParser parser{filename, normals != nullptr, uvs != nullptr, info, error};
-    parser.maxIndex = int(std::min<size_t>(size / 8 + 1, INT32_MAX));
-    if (!parser.Parse(text, size)) return false;
-    if (parser.nFaces == 0) {
-        points = std::move(parser.positions);  // a point cloud: the points themselves
+    const char *d = bytes.data, *s = d;
+    while (s < d + bytes.size && (IsBlank(*s) || *s == '\n')) s++;
+    bool ascii = size_t(d + bytes.size - s) >= 5 && std::memcmp(s, "solid", 5) == 0 &&
+                 !std::memchr(d, 0, bytes.size);
+    if (ascii) {
+        if (!ParseAsciiSTL(bytes, filename, points, normals, error)) return false;
+        if (points.empty()) return Fail(error, filename, 0, "ASCII STL with no facets");
         return true;
     }
-    size_t n = parser.keys.size();
-    points.resize(n);
-    for (size_t i = 0; i < n; i++) points[i] = parser.positions[parser.keys[i].v];
-    bool anyNormal = false, anyUv = false;
-    for (const CornerKey &k : parser.keys) anyNormal |= k.vn >= 0, anyUv |= k.vt >= 0;
-    if (normals && anyNormal) {
-        normals->resize(n);
-        for (size_t i = 0; i < n; i++) {
-            int vn = parser.keys[i].vn;
-            (*normals)[i] = vn >= 0 ? parser.fileNormals[vn] : vec3(0, 0, 0);
+    if (bytes.size < 84) return Fail(error, filename, 0, "too short for binary STL and not ASCII STL");
+    uint32_t n;
+    std::memcpy(&n, d + 80, 4);
+    return Fail(error, filename, 0,
+                "not ASCII STL, and not binary either: the header says " + std::to_string(n) +
+                    " triangles, which needs " + std::to_string(84 + 50 * uint64_t(n)) +
+                    " bytes, but the file has " + std::to_string(bytes.size));
+}
+
+// Calls facet(f) with each triangle's 12 floats (normal, then its 3 points) of a binary STL, read in
+// pieces that stay in the processor's cache; false with a message at the first non-finite number.
+template <class Facet>
+bool ForEachBinaryFacet(const StlFile &file, const std::string &filename, std::string *error, Facet facet) {
+    constexpr uint32_t kPiece = 5000;  // records per read: 250 KB
+    std::unique_ptr<char[]> buf(new char[kPiece * 50]);
+    for (uint32_t first = 0; first < file.n; first += kPiece) {
+        uint32_t m = std::min(kPiece, file.n - first);
+        if (!ReadAt(file.fd, buf.get(), size_t(m) * 50, 84 + uint64_t(first) * 50))
+            return Fail(error, filename, 0, std::string("read error: ") + std::strerror(errno));
+        for (uint32_t i = 0; i < m; i++) {
+            float f[12];
+            uint32_t bits[12];
+            std::memcpy(f, buf.get() + size_t(i) * 50, sizeof(f));
+            std::memcpy(bits, f, sizeof(f));
+            bool finite = true;
+            for (uint32_t b : bits) finite &= (b & 0x7F800000u) != 0x7F800000u;
+            if (!finite)
+                return Fail(error, filename, 0,
+                            "triangle " + std::to_string(first + i + 1) + " has a non-finite number");
+            facet(f);
         }
     }
-    if (uvs && anyUv) {
-        uvs->resize(n);
-        for (size_t i = 0; i < n; i++) {
-            int vt = parser.keys[i].vt;
-            (*uvs)[i] = vt >= 0 ? parser.fileUvs[vt] : vec2(0, 0);
-        }
-    }
-    triangles = std::move(parser.triangles);
     return true;
 }
 
-// Runs a reader, turning any exception (out of memory, above all) into a false return, and clearing
-// the outputs on failure so a caller never sees half a mesh.
-template <class Body, class Clear>
-bool Guarded(const std::string &filename, std::string *error, Body body, Clear clear) {
-    bool ok = false;
-    try {
-        ok = body();
-    } catch (const std::bad_alloc &) {
-        ok = Fail(error, filename, 0, "out of memory");
-    } catch (const std::exception &e) {
-        ok = Fail(error, filename, 0, e.what());
-    } catch (...) {
-        ok = Fail(error, filename, 0, "unexpected error");
+// Identical points onto one index as they come (0 and -0 count as equal; the first one seen is kept):
+// an open-addressing table (linear probing, at most half full) of point numbers, hashed on the 12 bytes
+// of a point.
+class PointWelder {
+public:
+    // Welds into points (emptied), expecting about `expected` distinct points.
+    PointWelder(std::vector<vec3> &points, size_t expected) : points(points) {
+        points.clear();
+        Grow(expected * 2);
     }
-    if (!ok) clear();
-    return ok;
-}
+
+    // The index of the point at xyz, appended to points on first sight.
+    int Add(const float *xyz) {
+        if (points.size() * 2 >= slots.size()) Grow(slots.size() * 2);
+        uint32_t x = Bits(xyz[0]), y = Bits(xyz[1]), z = Bits(xyz[2]);
+        for (size_t s = Home(x, y, z);; s = (s + 1) & mask) {
+            int k = slots[s];
+            if (k < 0) {
+                points.push_back(vec3(xyz));
+                return slots[s] = int(points.size()) - 1;
+            }
+            const vec3 &q = points[size_t(k)];
+            if (Bits(q.x) == x && Bits(q.y) == y && Bits(q.z) == z) return k;
+        }
+    }
+
+private:
+    std::vector<vec3> &points;
+    std::vector<int> slots;  // point number, or -1 for an empty slot
+    size_t mask = 0;
+    int shift = 64;
+
+    // A float's bits with -0 as +0.
+    static uint32_t Bits(float f) { return std::bit_cast<uint32_t>(f + 0.0f); }
+
+    // The first slot to probe: a multiplicative hash of the bits, its top bits.
+    size_t Home(uint32_t x, uint32_t y, uint32_t z) const {
+        uint64_t h = (uint64_t(x) | uint64_t(y) << 32) * 0x9E3779B97F4A7C15ull;
+        h ^= uint64_t(z) * 0xC2B2AE3D27D4EB4Full;
+        return size_t((h * 0xFF51AFD7ED558CCDull) >> shift);
+    }
+
+    // Makes the table at least `capacity` slots (a power of two) and re-enters every point.
+    void Grow(size_t capacity) {
+        size_t n = 16;
+        int bits = 4;
+        while (n < capacity) n *= 2, bits++;
+        shift = 64 - bits, mask = n - 1;
+        std::vector<int> fresh;
+        ReserveLarge(fresh, n);
+        fresh.assign(n, -1);
+        slots.swap(fresh);
+        for (size_t k = 0; k < points.size(); k++) {
+            const vec3 &p = points[k];
+            size_t s = Home(Bits(p.x), Bits(p.y), Bits(p.z));
+            while (slots[s] >= 0) s = (s + 1) & mask;
+            slots[s] = int(k);
+        }
+    }
+};
 
 }  // namespace
 
@@ -570,57 +274,46 @@ bool ReadSTL(const std::string &filename, std::vector<vec3> &points, std::vector
     return Guarded(
         filename, error,
         [&] {
-            FileBytes bytes;
-            if (!ReadWholeFile(filename, bytes, error)) return false;
-            if (bytes.size == 0) return Fail(error, filename, 0, "empty file");
-            const char *d = bytes.data;
-            uint32_t n = 0;
-            uint64_t expected = 0;
-            if (bytes.size >= 84) {
-                std::memcpy(&n, d + 80, 4);
-                expected = 84 + 50 * uint64_t(n);
-            }
-            // the size test comes first: binary headers often begin with "solid" as well
-            if (bytes.size >= 84 && expected == bytes.size) {
-                if (n == 0) return Fail(error, filename, 0, "binary STL with no triangles");
-                return ParseBinarySTL(bytes, n, filename, points, normals, error);
-            }
-            const char *s = d;
-            while (s < d + bytes.size && (IsBlank(*s) || *s == '\n')) s++;
-            bool ascii = size_t(d + bytes.size - s) >= 5 && std::memcmp(s, "solid", 5) == 0 &&
-                         !std::memchr(d, 0, bytes.size);
-            if (ascii) {
-                if (!ParseAsciiSTL(bytes, filename, points, normals, error)) return false;
-                if (points.empty()) return Fail(error, filename, 0, "ASCII STL with no facets");
-                return true;
-            }
-            if (bytes.size < 84)
-                return Fail(error, filename, 0, "too short for binary STL and not ASCII STL");
-            return Fail(error, filename, 0,
-                        "not ASCII STL, and not binary either: the header says " + std::to_string(n) +
-                            " triangles, which needs " + std::to_string(expected) +
-                            " bytes, but the file has " + std::to_string(bytes.size));
+            StlFile file;
+            if (!OpenStl(filename, file, error)) return false;
+            if (!file.binary) return ReadAsciiStl(filename, points, normals, error);
+            ReserveLarge(points, size_t(file.n) * 3);
+            ReserveLarge(normals, size_t(file.n) * 3);
+            return ForEachBinaryFacet(file, filename, error, [&](const float *f) {
+                vec3 a(f + 3), b(f + 6), c(f + 9), n(f);
+                if (n == vec3(0, 0, 0)) n = TriangleNormal(a, b, c);
+                points.push_back(a), points.push_back(b), points.push_back(c);
+                normals.push_back(n), normals.push_back(n), normals.push_back(n);
+            });
         },
         [&] { points.clear(), normals.clear(); });
 }
 
-// Reads an STL as an indexed mesh with identical points welded.
+// Reads an STL as an indexed mesh with identical points welded as they are read.
 bool ReadSTL(const std::string &filename, std::vector<vec3> &points, std::vector<int3> &triangles,
              std::string *error) {
+    points.clear();
     triangles.clear();
     return Guarded(
         filename, error,
         [&] {
-            std::vector<vec3> normals;
-            if (!ReadSTL(filename, points, normals, error)) return false;
-            std::vector<int> remap;
-            std::vector<vec3> distinct(WeldPoints(points, remap));
-            for (size_t i = 0; i < remap.size(); i++) distinct[remap[i]] = points[i];
-            points.swap(distinct);
-            triangles.resize(remap.size() / 3);
-            for (size_t t = 0; t < triangles.size(); t++)
-                triangles[t] = int3(remap[3 * t], remap[3 * t + 1], remap[3 * t + 2]);
-            return true;
+            StlFile file;
+            if (!OpenStl(filename, file, error)) return false;
+            if (!file.binary) {
+                std::vector<vec3> all, normals;
+                if (!ReadAsciiStl(filename, all, normals, error)) return false;
+                PointWelder weld(points, all.size() / 6 + 16);
+                for (size_t i = 0; i < all.size(); i += 3)
+                    triangles.push_back(int3(weld.Add(&all[i].x), weld.Add(&all[i + 1].x), weld.Add(&all[i + 2].x)));
+                return true;
+            }
+            // a closed mesh has about half as many points as triangles; a triangle soup three times as many
+            ReserveLarge(points, size_t(file.n) * 3);
+            ReserveLarge(triangles, file.n);
+            PointWelder weld(points, file.n / 2 + 16);
+            return ForEachBinaryFacet(file, filename, error, [&](const float *f) {
+                triangles.push_back(int3(weld.Add(f + 3), weld.Add(f + 6), weld.Add(f + 9)));
+            });
         },
         [&] { points.clear(), triangles.clear(); });
 }
@@ -675,16 +368,7 @@ bool WriteSTL(const std::string &filename, const std::vector<vec3> &points,
 // Reads an ASCII OBJ into shared vertices and triangles (see MeshIO.h for the rules).
 bool ReadAsciiObj(const std::string &filename, std::vector<vec3> &points, std::vector<int3> &triangles,
                   std::vector<vec3> *normals, std::vector<vec2> *uvs, std::string *error, ObjInfo *info) {
-    auto clear = [&] {
-        points.clear(), triangles.clear();
-        if (normals) normals->clear();
-        if (uvs) uvs->clear();
-        if (info) *info = ObjInfo();
-    };
-    clear();
-    return Guarded(
-        filename, error,
-        [&] { return ReadObjUnguarded(filename, points, triangles, normals, uvs, error, info); }, clear);
+    return ReadObjInPieces(filename, points, triangles, normals, uvs, error, info, kObjPieceBytes);
 }
 
 // Reads an ASCII OBJ into a MeshData.
