@@ -1,15 +1,28 @@
-# Benchmarks (Google Benchmark): each compares ours with a peer, or reports a speed, in one run.
+# Benchmarks (Google Benchmark): each compares ours with a peer, or reports a speed, in one run; main.cpp
+# prints the ratios to the peers after the runs.
 find_package(benchmark REQUIRED)
 file(GLOB BENCH_CPU_SOURCES CONFIGURE_DEPENDS cpu/*.cpp)
 if(BENCH_CPU_SOURCES)
   add_executable(bench_cpu ${BENCH_CPU_SOURCES})
-  target_link_libraries(bench_cpu PRIVATE abinitio_core benchmark::benchmark_main)
-  target_compile_definitions(bench_cpu PRIVATE ABINITIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_link_libraries(bench_cpu PRIVATE abinitio_core benchmark::benchmark)
+  # the mesh benchmarks read the files bench/make_meshes.py writes here (ABINITIO_BENCH_MESHES overrides)
+  target_compile_definitions(bench_cpu PRIVATE ABINITIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                             ABINITIO_BENCH_MESHES="${CMAKE_BINARY_DIR}/bench_meshes")
   # the OBJ reader is compared with tinyobjloader when it is installed (bench_mesh_io.cpp)
   find_package(tinyobjloader QUIET)
   if(tinyobjloader_FOUND)
     target_link_libraries(bench_cpu PRIVATE tinyobjloader::tinyobjloader)
     target_compile_definitions(bench_cpu PRIVATE ABINITIO_HAVE_TINYOBJLOADER)
+  endif()
+  # and with fast_obj and rapidobj from the team's shared peers folder, when it is there (benchmark
+  # peers only: see its README)
+  set(PEERS ${CMAKE_SOURCE_DIR}/../shared/peers)
+  if(EXISTS ${PEERS}/fast_obj/fast_obj.h AND EXISTS ${PEERS}/rapidobj/rapidobj.hpp)
+    find_package(Threads REQUIRED)
+    target_sources(bench_cpu PRIVATE peers/fast_obj_impl.cpp)
+    target_include_directories(bench_cpu SYSTEM PRIVATE ${PEERS}/fast_obj ${PEERS}/rapidobj)
+    target_link_libraries(bench_cpu PRIVATE Threads::Threads)
+    target_compile_definitions(bench_cpu PRIVATE ABINITIO_HAVE_PEERS)
   endif()
 endif()
 file(GLOB BENCH_GL_SOURCES CONFIGURE_DEPENDS gl/*.cpp)

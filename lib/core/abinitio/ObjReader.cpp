@@ -17,6 +17,9 @@ namespace abinitio {
 
 namespace {
 
+// The bytes after the text that the number parsers may read (ParseNumber.h).
+constexpr size_t kPadding = 16;
+
 // One distinct corner triplet: 0-based v, vt, vn (-1 when absent or not wanted).
 struct CornerKey {
     int v, vt, vn;
@@ -24,19 +27,26 @@ struct CornerKey {
 
 // The distinct corner triplets, numbered in order of first sight. An open-addressing table (linear
 // probing, at most half full) holds vertex numbers; the triplets themselves are in keys, in order.
+// A triplet's first slot follows its point's index, so the table is walked in the order faces refer
+// to points, mostly near the slots just used: a scattering hash would make nearly every look-up a
+// cache miss. Should one point hold so many triplets that a probe runs long, the table switches to a
+// scattering hash for good.
 class VertexTable {
 public:
     std::vector<CornerKey> keys;
 
-    // Makes room for n vertices without growing.
-    void Reserve(size_t n) {
+    // Makes room for n vertices of about `points` points without growing.
+    void Reserve(size_t n, size_t points) {
         ReserveLarge(keys, n);
+        largestPoint = std::max<size_t>(points, 1) - 1;
         Rehash(n * 2);
     }
 
     // The vertex of triplet (v, vt, vn), made on first sight.
     int Vertex(int v, int vt, int vn) {
         if (keys.size() * 2 >= slots.size()) Rehash(slots.size() * 2);
+        largestPoint = std::max(largestPoint, size_t(v));
+        int probes = 0;
         for (size_t s = Home(v, vt, vn);; s = (s + 1) & mask) {
             int k = slots[s];
             if (k < 0) {
@@ -46,6 +56,11 @@ public:
             }
             const CornerKey &key = keys[size_t(k)];
             if (key.v == v && key.vt == vt && key.vn == vn) return k;
+            if (++probes == 64 && !scatter) {
+                scatter = true;
+                Rehash(slots.size(), true);
+                return Vertex(v, vt, vn);
+            }
         }
     }
 
@@ -54,28 +69,31 @@ public:
 
 private:
     std::vector<int> slots;  // vertex number, or -1 for an empty slot
-    size_t mask = 0;
+    size_t mask = 0, largestPoint = 0;
+    uint64_t scale = 0;  // slots per point, times 2^16
     int shift = 64;
+    bool scatter = false;
 
-    // The first slot to probe: a multiplicative hash of the triplet, its top bits.
+    // The first slot to probe: the point's share of the table, or a multiplicative hash of the triplet.
     size_t Home(int v, int vt, int vn) const {
+        if (!scatter) return size_t((uint64_t(uint32_t(v)) * scale) >> 16) & mask;
         uint64_t h = (uint64_t(uint32_t(v)) | uint64_t(uint32_t(vt)) << 32) * 0x9E3779B97F4A7C15ull;
         h ^= uint64_t(uint32_t(vn)) * 0xC2B2AE3D27D4EB4Full;
         return size_t((h * 0xFF51AFD7ED558CCDull) >> shift);
     }
 
     // Makes the table at least `capacity` slots (a power of two) and re-enters every vertex.
-    void Rehash(size_t capacity) {
+    void Rehash(size_t capacity, bool always = false) {
         size_t n = 16;
         int bits = 4;
         while (n < capacity) n *= 2, bits++;
-        if (n <= slots.size()) return;
-        shift = 64 - bits;
+        if (n <= slots.size() && !always) return;
+        shift = 64 - bits, mask = n - 1;
+        scale = (uint64_t(n) << 16) / (largestPoint + 1);
         std::vector<int> fresh;
         ReserveLarge(fresh, n);
         fresh.assign(n, -1);
         slots.swap(fresh);
-        mask = n - 1;
         for (size_t k = 0; k < keys.size(); k++) {
             size_t s = Home(keys[k].v, keys[k].vt, keys[k].vn);
             while (slots[s] >= 0) s = (s + 1) & mask;
@@ -429,7 +447,7 @@ struct ObjParser {
         if (wantUvs) ReserveLarge(fileUvs, c.vt);
         if (wantNormals) ReserveLarge(fileNormals, c.vn);
         ReserveLarge(triangles, c.triangles);
-        table.Reserve(std::max({c.v, wantUvs ? c.vt : 0, wantNormals ? c.vn : 0}));
+        table.Reserve(std::max({c.v, wantUvs ? c.vt : 0, wantNormals ? c.vn : 0}), c.v);
     }
 };
 
@@ -455,14 +473,17 @@ bool ParseUtf16(const std::string &filename, ObjParser &parser, std::string *err
     if (!Utf16ToAscii(bytes.data, bytes.size, (unsigned char)bytes.data[0] == 0xFE, text))
         return Fail(error, filename, 0, "UTF-16 text with non-ASCII characters is not supported");
     if (text.empty() || text.back() != '\n') text.push_back('\n');
-    return parser.Piece(text.data(), text.data() + text.size());
+    size_t n = text.size();
+    text.resize(n + kPadding);
+    return parser.Piece(text.data(), text.data() + n);
 }
 
 // Feeds the parser the open file fd of `size` bytes in pieces ending at a line end.
 bool ParsePieces(int fd, size_t size, size_t pieceBytes, ObjParser &parser, const std::string &filename,
                  std::string *error) {
     size_t capacity = std::max<size_t>(std::min(pieceBytes, size), 1);
-    std::unique_ptr<char[]> buf(new char[capacity + 1]);  // + 1: room for a newline after the last line
+    // + 1: room for a newline after the last line; zeroed, as the padding is read (ParseNumber.h)
+    std::unique_ptr<char[]> buf(new char[capacity + 1 + kPadding]());
     size_t have = 0;
     bool eof = false, first = true;
     for (;;) {
@@ -483,7 +504,7 @@ bool ParsePieces(int fd, size_t size, size_t pieceBytes, ObjParser &parser, cons
         } else {
             const char *last = static_cast<const char *>(memrchr(buf.get(), '\n', have));
             if (!last) {  // a line longer than the piece: a bigger piece
-                std::unique_ptr<char[]> bigger(new char[2 * capacity + 1]);
+                std::unique_ptr<char[]> bigger(new char[2 * capacity + 1 + kPadding]());
                 std::memcpy(bigger.get(), buf.get(), have);
                 buf.swap(bigger), capacity *= 2;
                 continue;

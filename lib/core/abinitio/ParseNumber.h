@@ -5,6 +5,7 @@
 #pragma once
 #include <bit>
 #include <cstdint>
+#include <cstring>
 
 namespace abinitio {
 
@@ -17,31 +18,53 @@ inline constexpr double kPow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  
 // True for '0'..'9'.
 inline bool IsDigit(char c) { return unsigned(c - '0') < 10; }
 
+// Reads the run of decimal digits at p, eight bytes at a time (a SWAR parse: the text must be readable
+// 16 bytes past its end), adding them to value; returns how many there were. Past 19 digits the value
+// is meaningless and the caller declines.
+inline int ReadDigits(const char *&p, uint64_t &value) {
+    int count = 0;
+    for (;;) {
+        uint64_t chunk;
+        std::memcpy(&chunk, p, 8);
+        uint64_t x = chunk ^ 0x3030303030303030ull;  // a digit's byte becomes its value 0..9
+        // a byte is no digit if its high nibble is not 3, or its low nibble is above 9 (x + 6 > 15);
+        // a carry out of a non-digit byte only touches bytes after it, which are not looked at
+        uint64_t nondigit = ((chunk & 0xF0F0F0F0F0F0F0F0ull) ^ 0x3030303030303030ull) |
+                            ((x + 0x0606060606060606ull) & 0xF0F0F0F0F0F0F0F0ull);
+        int n = nondigit ? std::countr_zero(nondigit) / 8 : 8;
+        if (n == 0) return count;
+        x <<= 8 * (8 - n);  // the n digits as the last of eight, after leading zeros
+        x = x * 10 + (x >> 8);
+        x = (((x & 0x000000FF000000FFull) * (100 + (1000000ull << 32))) +
+             (((x >> 16) & 0x000000FF000000FFull) * (1 + (10000ull << 32)))) >>
+            32;
+        static constexpr uint64_t kScale[9] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+        value = value * kScale[n] + x;
+        p += n, count += n;
+        if (n < 8 || count > 19) return count;
+    }
+}
+
 }  // namespace detail
 
-// Parses [+-]digits[.digits][(e|E)[+-]digits] at p into out and returns the end of the number, or
+// Parses [+-]digits[.digits][(e|E)[+-]digits] at p (readable 16 bytes past the text) into out and returns the end of the number, or
 // nullptr when this fast path declines (see above). The result is the float nearest the decimal value,
 // as strtof gives: a mantissa of at most 2^53 and a power of ten of at most 22 are exact doubles, so
 // one multiply or divide rounds once to double; rounding that double to float again is exact unless
 // it lies just on the midpoint between two floats, which is declined too.
 inline const char *ParseFloatFast(const char *p, float &out) {
-    using detail::IsDigit;
     bool negative = *p == '-';
     p += (*p == '-' || *p == '+');
     uint64_t mantissa = 0;
     const char *first = p;
     while (*p == '0') p++;  // leading zeros are no digits of the mantissa
-    const char *digits = p;
-    while (IsDigit(*p)) mantissa = mantissa * 10 + unsigned(*p++ - '0');
-    int count = int(p - digits), exponent = 0;
+    int count = detail::ReadDigits(p, mantissa), exponent = 0;
     bool any = p > first;
     if (*p == '.') {
         const char *fraction = ++p;
         if (count == 0)
             while (*p == '0') p++;
-        const char *significant = p;
-        while (IsDigit(*p)) mantissa = mantissa * 10 + unsigned(*p++ - '0');
-        count += int(p - significant);
+        count += detail::ReadDigits(p, mantissa);
         exponent = -int(p - fraction);
         any |= p > fraction;
     }
@@ -50,10 +73,9 @@ inline const char *ParseFloatFast(const char *p, float &out) {
         p++;
         bool down = *p == '-';
         p += (*p == '-' || *p == '+');
-        if (!IsDigit(*p)) return nullptr;
-        int e = 0;
-        while (IsDigit(*p)) e = e < 10000 ? e * 10 + (*p - '0') : e, p++;
-        exponent += down ? -e : e;
+        uint64_t e = 0;
+        if (detail::ReadDigits(p, e) - 1u > 4u) return nullptr;  // no digits, or beyond any float
+        exponent += down ? -int(e) : int(e);
     }
     if (mantissa == 0) {
         out = negative ? -0.0f : 0.0f;
@@ -68,16 +90,14 @@ inline const char *ParseFloatFast(const char *p, float &out) {
     return p;
 }
 
-// Parses [+-]digits at p (at most 9 digits, so no overflow) into out and returns the end, or nullptr
+// Parses [+-]digits at p (readable 16 bytes past the text; at most 9 digits, so no overflow) into out and returns the end, or nullptr
 // when it declines (no digits, or more than 9: the caller's exact parser decides).
 inline const char *ParseIntFast(const char *p, int &out) {
     bool negative = *p == '-';
     p += (*p == '-' || *p == '+');
-    const char *digits = p;
-    int value = 0;
-    while (detail::IsDigit(*p) && p - digits < 9) value = value * 10 + (*p++ - '0');
-    if (p == digits || detail::IsDigit(*p)) return nullptr;
-    out = negative ? -value : value;
+    uint64_t value = 0;
+    if (detail::ReadDigits(p, value) - 1u > 8u) return nullptr;
+    out = negative ? -int(value) : int(value);
     return p;
 }
 
