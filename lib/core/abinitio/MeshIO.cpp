@@ -175,28 +175,30 @@ bool ReadAsciiStl(const std::string &filename, std::vector<vec3> &points, std::v
                     " bytes, but the file has " + std::to_string(bytes.size));
 }
 
-// Calls facet(f) with each triangle's 12 floats (normal, then its 3 points) of a binary STL, read in
-// pieces that stay in the processor's cache; false with a message at the first non-finite number.
-template <class Facet>
-bool ForEachBinaryFacet(const StlFile &file, const std::string &filename, std::string *error, Facet facet) {
-    constexpr uint32_t kPiece = 5000;  // records per read: 250 KB
+// Calls piece(f, m, first) for the triangles [first, first + m) of a binary STL, read in pieces that
+// stay in the processor's cache: f holds 12 floats a triangle (its normal, then its 3 points). False
+// with a message at the first non-finite number.
+template <class Piece>
+bool ForEachBinaryPiece(const StlFile &file, const std::string &filename, std::string *error, Piece piece) {
+    constexpr uint32_t kPiece = 4096;  // triangles per read: 200 KB
     std::unique_ptr<char[]> buf(new char[kPiece * 50]);
+    std::unique_ptr<float[]> floats(new float[kPiece * 12]);
     for (uint32_t first = 0; first < file.n; first += kPiece) {
         uint32_t m = std::min(kPiece, file.n - first);
         if (!ReadAt(file.fd, buf.get(), size_t(m) * 50, 84 + uint64_t(first) * 50))
             return Fail(error, filename, 0, std::string("read error: ") + std::strerror(errno));
         for (uint32_t i = 0; i < m; i++) {
-            float f[12];
+            float *f = &floats[size_t(i) * 12];
+            std::memcpy(f, buf.get() + size_t(i) * 50, 48);
             uint32_t bits[12];
-            std::memcpy(f, buf.get() + size_t(i) * 50, sizeof(f));
-            std::memcpy(bits, f, sizeof(f));
+            std::memcpy(bits, f, sizeof(bits));
             bool finite = true;
             for (uint32_t b : bits) finite &= (b & 0x7F800000u) != 0x7F800000u;
             if (!finite)
                 return Fail(error, filename, 0,
                             "triangle " + std::to_string(first + i + 1) + " has a non-finite number");
-            facet(f);
         }
+        piece(floats.get(), m, first);
     }
     return true;
 }
@@ -215,32 +217,63 @@ public:
     // The index of the point at xyz, appended to points on first sight.
     int Add(const float *xyz) {
         if (points.size() * 2 >= slots.size()) Grow(slots.size() * 2);
-        uint32_t x = Bits(xyz[0]), y = Bits(xyz[1]), z = Bits(xyz[2]);
-        for (size_t s = Home(x, y, z);; s = (s + 1) & mask) {
-            int k = slots[s];
-            if (k < 0) {
-                points.push_back(vec3(xyz));
-                return slots[s] = int(points.size()) - 1;
+        return Find(xyz, Hash(xyz));
+    }
+
+    // Adds the 3 points of each of m triangles (12 floats each: a normal, then the points), appending
+    // the triangles. The slots are scattered, so each look-up would wait for memory: the slots a few
+    // points ahead are fetched while the current one is looked up.
+    void AddTriangles(const float *f, uint32_t m, std::vector<int3> &triangles) {
+        if ((points.size() + 3 * size_t(m)) * 2 >= slots.size()) Grow(2 * (points.size() + 3 * size_t(m)));
+        constexpr size_t kAhead = 16;
+        hashes.resize(3 * size_t(m));
+        for (size_t i = 0; i < hashes.size(); i++) hashes[i] = Hash(f + 12 * (i / 3) + 3 + 3 * (i % 3));
+        for (size_t i = 0; i < kAhead && i < hashes.size(); i++) __builtin_prefetch(&slots[hashes[i] >> shift]);
+        for (uint32_t t = 0; t < m; t++) {
+            int3 tri;
+            for (int k = 0; k < 3; k++) {
+                size_t i = 3 * size_t(t) + size_t(k);
+                if (i + kAhead < hashes.size()) __builtin_prefetch(&slots[hashes[i + kAhead] >> shift]);
+                tri[k] = Find(f + 12 * t + 3 + 3 * k, hashes[i]);
             }
-            const vec3 &q = points[size_t(k)];
-            if (Bits(q.x) == x && Bits(q.y) == y && Bits(q.z) == z) return k;
+            triangles.push_back(tri);
         }
     }
 
 private:
     std::vector<vec3> &points;
-    std::vector<int> slots;  // point number, or -1 for an empty slot
+    // per slot: the point number + 1 (0: empty) in the low 32 bits, the low 32 bits of its hash in the
+    // high ones, so that a probe past other points seldom reads them
+    std::vector<uint64_t> slots;
+    std::vector<uint64_t> hashes;  // the hashes of AddTriangles' points, reused
     size_t mask = 0;
     int shift = 64;
 
     // A float's bits with -0 as +0.
     static uint32_t Bits(float f) { return std::bit_cast<uint32_t>(f + 0.0f); }
 
-    // The first slot to probe: a multiplicative hash of the bits, its top bits.
-    size_t Home(uint32_t x, uint32_t y, uint32_t z) const {
-        uint64_t h = (uint64_t(x) | uint64_t(y) << 32) * 0x9E3779B97F4A7C15ull;
-        h ^= uint64_t(z) * 0xC2B2AE3D27D4EB4Full;
-        return size_t((h * 0xFF51AFD7ED558CCDull) >> shift);
+    // A multiplicative hash of the point's bits: its top bits pick the first slot, its low ones tag it.
+    static uint64_t Hash(const float *xyz) {
+        uint64_t h = (uint64_t(Bits(xyz[0])) | uint64_t(Bits(xyz[1])) << 32) * 0x9E3779B97F4A7C15ull;
+        h ^= uint64_t(Bits(xyz[2])) * 0xC2B2AE3D27D4EB4Full;
+        return h * 0xFF51AFD7ED558CCDull;
+    }
+
+    // The index of the point at xyz of hash h, appended on first sight (the table has room).
+    int Find(const float *xyz, uint64_t h) {
+        uint64_t tag = h << 32;
+        for (size_t s = size_t(h >> shift);; s = (s + 1) & mask) {
+            uint64_t slot = slots[s];
+            if (slot == 0) {
+                points.push_back(vec3(xyz));
+                slots[s] = tag | points.size();
+                return int(points.size()) - 1;
+            }
+            if ((slot & ~0xFFFFFFFFull) != tag) continue;
+            int k = int(uint32_t(slot)) - 1;
+            const vec3 &q = points[size_t(k)];
+            if (Bits(q.x) == Bits(xyz[0]) && Bits(q.y) == Bits(xyz[1]) && Bits(q.z) == Bits(xyz[2])) return k;
+        }
     }
 
     // Makes the table at least `capacity` slots (a power of two) and re-enters every point.
@@ -249,15 +282,15 @@ private:
         int bits = 4;
         while (n < capacity) n *= 2, bits++;
         shift = 64 - bits, mask = n - 1;
-        std::vector<int> fresh;
+        std::vector<uint64_t> fresh;
         ReserveLarge(fresh, n);
-        fresh.assign(n, -1);
+        fresh.assign(n, 0);
         slots.swap(fresh);
         for (size_t k = 0; k < points.size(); k++) {
-            const vec3 &p = points[k];
-            size_t s = Home(Bits(p.x), Bits(p.y), Bits(p.z));
-            while (slots[s] >= 0) s = (s + 1) & mask;
-            slots[s] = int(k);
+            uint64_t h = Hash(&points[k].x);
+            size_t s = size_t(h >> shift);
+            while (slots[s] != 0) s = (s + 1) & mask;
+            slots[s] = (h << 32) | (k + 1);
         }
     }
 };
@@ -279,11 +312,13 @@ bool ReadSTL(const std::string &filename, std::vector<vec3> &points, std::vector
             if (!file.binary) return ReadAsciiStl(filename, points, normals, error);
             ReserveLarge(points, size_t(file.n) * 3);
             ReserveLarge(normals, size_t(file.n) * 3);
-            return ForEachBinaryFacet(file, filename, error, [&](const float *f) {
-                vec3 a(f + 3), b(f + 6), c(f + 9), n(f);
-                if (n == vec3(0, 0, 0)) n = TriangleNormal(a, b, c);
-                points.push_back(a), points.push_back(b), points.push_back(c);
-                normals.push_back(n), normals.push_back(n), normals.push_back(n);
+            return ForEachBinaryPiece(file, filename, error, [&](const float *f, uint32_t m, uint32_t) {
+                for (const float *end = f + 12 * size_t(m); f < end; f += 12) {
+                    vec3 a(f + 3), b(f + 6), c(f + 9), n(f);
+                    if (n == vec3(0, 0, 0)) n = TriangleNormal(a, b, c);
+                    points.push_back(a), points.push_back(b), points.push_back(c);
+                    normals.push_back(n), normals.push_back(n), normals.push_back(n);
+                }
             });
         },
         [&] { points.clear(), normals.clear(); });
@@ -311,8 +346,8 @@ bool ReadSTL(const std::string &filename, std::vector<vec3> &points, std::vector
             ReserveLarge(points, size_t(file.n) * 3);
             ReserveLarge(triangles, file.n);
             PointWelder weld(points, file.n / 2 + 16);
-            return ForEachBinaryFacet(file, filename, error, [&](const float *f) {
-                triangles.push_back(int3(weld.Add(f + 3), weld.Add(f + 6), weld.Add(f + 9)));
+            return ForEachBinaryPiece(file, filename, error, [&](const float *f, uint32_t m, uint32_t) {
+                weld.AddTriangles(f, m, triangles);
             });
         },
         [&] { points.clear(), triangles.clear(); });
