@@ -14,6 +14,10 @@ namespace detail {
 // 10^0 .. 10^22: every one exact in a double.
 inline constexpr double kPow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                                       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+// 10^-0 .. 10^-22, each the double nearest it (within half an ulp).
+inline constexpr double kPow10Negative[23] = {1e-0,  1e-1,  1e-2,  1e-3,  1e-4,  1e-5,  1e-6,  1e-7,
+                                              1e-8,  1e-9,  1e-10, 1e-11, 1e-12, 1e-13, 1e-14, 1e-15,
+                                              1e-16, 1e-17, 1e-18, 1e-19, 1e-20, 1e-21, 1e-22};
 
 // True for '0'..'9'.
 inline bool IsDigit(char c) { return unsigned(c - '0') < 10; }
@@ -49,26 +53,21 @@ inline int ReadDigits(const char *&p, uint64_t &value) {
 
 // Parses [+-]digits[.digits][(e|E)[+-]digits] at p (readable 16 bytes past the text) into out and returns the end of the number, or
 // nullptr when this fast path declines (see above). The result is the float nearest the decimal value,
-// as strtof gives: a mantissa of at most 2^53 and a power of ten of at most 22 are exact doubles, so
-// one multiply or divide rounds once to double; rounding that double to float again is exact unless
-// it lies just on the midpoint between two floats, which is declined too.
+// as strtof gives: a mantissa of at most 2^53 is an exact double, and so is 10^k for k <= 22, while
+// 10^-k is within half an ulp; so one multiply gives a double within 2 ulps of the decimal value, and
+// rounding that double to float gives the float nearest the value unless the double lies within a few
+// ulps of a midpoint between two floats, which is declined (about one number in 60 million).
 inline const char *ParseFloatFast(const char *p, float &out) {
     bool negative = *p == '-';
     p += (*p == '-' || *p == '+');
     uint64_t mantissa = 0;
-    const char *first = p;
-    while (*p == '0') p++;  // leading zeros are no digits of the mantissa
     int count = detail::ReadDigits(p, mantissa), exponent = 0;
-    bool any = p > first;
     if (*p == '.') {
-        const char *fraction = ++p;
-        if (count == 0)
-            while (*p == '0') p++;
-        count += detail::ReadDigits(p, mantissa);
-        exponent = -int(p - fraction);
-        any |= p > fraction;
+        int fraction = detail::ReadDigits(++p, mantissa);
+        count += fraction, exponent = -fraction;
     }
-    if (!any || count > 19) return nullptr;  // no digits, or more than 64 bits hold
+    // no digits, or more than 64 bits hold (leading zeros count too: such numbers are rare)
+    if (count - 1u > 18u) return nullptr;
     if ((*p | 0x20) == 'e') {
         p++;
         bool down = *p == '-';
@@ -82,10 +81,9 @@ inline const char *ParseFloatFast(const char *p, float &out) {
         return p;
     }
     if (mantissa > (uint64_t(1) << 53) || exponent < -22 || exponent > 22) return nullptr;
-    double d = exponent < 0 ? double(mantissa) / detail::kPow10[-exponent]
-                            : double(mantissa) * detail::kPow10[exponent];
+    double d = double(mantissa) * (exponent < 0 ? detail::kPow10Negative[-exponent] : detail::kPow10[exponent]);
     // a double with its low 29 bits 1000...0 is halfway between two floats (1e-22 <= d < 1e38: normal)
-    if ((std::bit_cast<uint64_t>(d) & 0x1FFFFFFF) == 0x10000000) return nullptr;
+    if (((std::bit_cast<uint64_t>(d) & 0x1FFFFFFF) - (0x10000000 - 4)) < 9) return nullptr;
     out = float(negative ? -d : d);
     return p;
 }
