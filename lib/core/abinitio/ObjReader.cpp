@@ -35,11 +35,12 @@ class VertexTable {
 public:
     std::vector<CornerKey> keys;
 
-    // Makes room for n vertices of about `points` points without growing.
+    // Makes room for n vertices of about `points` points without growing (n is an estimate with a
+    // margin, so a table of 1.5 n slots, rounded up to a power of two, is seldom more than half full).
     void Reserve(size_t n, size_t points) {
         ReserveLarge(keys, n);
         largestPoint = std::max<size_t>(points, 1) - 1;
-        Rehash(n * 2);
+        Rehash(n + n / 2);
     }
 
     // The vertex of triplet (v, vt, vn), made on first sight.
@@ -163,7 +164,7 @@ struct ObjParser {
     int counts[3] = {0, 0, 0};  // v, vt and vn lines so far, parsed or (vt, vn not wanted) only counted
     VertexTable table;
     std::vector<int3> triangles;
-    std::vector<int> face, facePoints;  // the current face's vertices and points, reused
+    std::vector<int> face, facePoints;  // the current face's vertices and (polygons only) points, reused
     IndexUse uses[3];                   // v, vt, vn
     int maxIndex = 0;  // no file of this size can define more elements (a "v" line takes 8 bytes)
     int nFaces = 0;
@@ -269,7 +270,7 @@ struct ObjParser {
 
     // An "f" line after its key: corners until the line end, triangulated; p ends past the newline.
     bool Face(const char *&p) {
-        face.clear(), facePoints.clear();
+        face.clear();
         for (;;) {
             while (IsBlank(*p)) p++;
             if (*p == '\n') break;
@@ -280,7 +281,6 @@ struct ObjParser {
                 if (!SlowCorner(std::string_view(b, size_t(p - b)), v, vt, vn)) return false;
             }
             face.push_back(table.Vertex(v, vt, vn));
-            facePoints.push_back(v);
         }
         p++;
         int n = int(face.size());
@@ -288,10 +288,13 @@ struct ObjParser {
             problem = "face with " + std::to_string(n) + " corner" + (n == 1 ? "" : "s") + " (needs at least 3)";
             return false;
         }
-        if (n == 3)
+        if (n == 3) {
             triangles.push_back(int3(face[0], face[1], face[2]));
-        else
+        } else {
+            facePoints.clear();
+            for (int k : face) facePoints.push_back(table.keys[size_t(k)].v);
             TriangulateFace(face.data(), facePoints.data(), n, positions, triangles);
+        }
         nFaces++;
         return true;
     }

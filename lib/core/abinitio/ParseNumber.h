@@ -61,7 +61,11 @@ inline const char *ParseFloatFast(const char *p, float &out) {
     bool negative = *p == '-';
     p += (*p == '-' || *p == '+');
     uint64_t mantissa = 0;
-    int count = detail::ReadDigits(p, mantissa), exponent = 0;
+    int count = 0, exponent = 0;
+    if (detail::IsDigit(p[0]) && p[1] == '.')  // one digit before the point: the commonest case
+        mantissa = unsigned(*p++ - '0'), count = 1;
+    else
+        count = detail::ReadDigits(p, mantissa);
     if (*p == '.') {
         int fraction = detail::ReadDigits(++p, mantissa);
         count += fraction, exponent = -fraction;
