@@ -26,6 +26,7 @@
 #endif
 #ifdef ABINITIO_HAVE_PEERS
 #include <fast_obj.h>
+
 #include <rapidobj.hpp>
 #endif
 
@@ -48,14 +49,16 @@ std::string MeshFolder() {
 // The grid OBJ (1,002,001 points, 2,000,000 triangles), or "" with the benchmark skipped.
 std::string GridObj(benchmark::State &state) {
     std::string file = MeshFolder() + "/grid.obj";
-    if (!fs::exists(file)) state.SkipWithError(("no " + file + ": run bench/make_meshes.py " + MeshFolder()).c_str());
+    if (!fs::exists(file))
+        state.SkipWithError(("no " + file + ": run bench/make_meshes.py " + MeshFolder()).c_str());
     return fs::exists(file) ? file : "";
 }
 
 // The grid STL (1,000,000 triangles), or "" with the benchmark skipped.
 std::string GridStl(benchmark::State &state) {
     std::string file = MeshFolder() + "/grid.stl";
-    if (!fs::exists(file)) state.SkipWithError(("no " + file + ": run bench/make_meshes.py " + MeshFolder()).c_str());
+    if (!fs::exists(file))
+        state.SkipWithError(("no " + file + ": run bench/make_meshes.py " + MeshFolder()).c_str());
     return fs::exists(file) ? file : "";
 }
 
@@ -177,6 +180,9 @@ void GridStlBenchmark(benchmark::State &state, Read read) {
     if (file.empty()) return;
     Counts counts;
     for (auto _ : state) counts = read(state, file);
+    if (counts.triangles != 1000000)
+        state.SkipWithError(
+            ("not the grid's 1000000 triangles: " + std::to_string(counts.triangles)).c_str());
     Report(state, file, counts);
 }
 
@@ -185,8 +191,10 @@ Counts ReadStlFloor(benchmark::State &state, const std::string &file, bool hugeP
     size_t size = fs::file_size(file);
     std::unique_ptr<char, void (*)(void *)> bytes(static_cast<char *>(std::malloc(size)), std::free);
     if (hugePages) {
-        uintptr_t b = (reinterpret_cast<uintptr_t>(bytes.get()) + (2u << 20) - 1) & ~uintptr_t((2u << 20) - 1);
-        madvise(reinterpret_cast<void *>(b), size - (b - reinterpret_cast<uintptr_t>(bytes.get())), MADV_HUGEPAGE);
+        uintptr_t b =
+            (reinterpret_cast<uintptr_t>(bytes.get()) + (2u << 20) - 1) & ~uintptr_t((2u << 20) - 1);
+        madvise(reinterpret_cast<void *>(b), size - (b - reinterpret_cast<uintptr_t>(bytes.get())),
+                MADV_HUGEPAGE);
     }
     std::FILE *f = std::fopen(file.c_str(), "rb");
     if (!f || std::fread(bytes.get(), 1, size, f) != size) state.SkipWithError("cannot read the STL file");
@@ -220,11 +228,13 @@ BENCHMARK(BM_StlGrid_abinitio)->Unit(benchmark::kMillisecond);
 void BM_StlGridWelded_abinitio(benchmark::State &state) { GridStlBenchmark(state, ReadStlWelded); }
 BENCHMARK(BM_StlGridWelded_abinitio)->Unit(benchmark::kMillisecond);
 void BM_StlGrid_malloc_fread(benchmark::State &state) {
-    GridStlBenchmark(state, [](benchmark::State &s, const std::string &f) { return ReadStlFloor(s, f, false); });
+    GridStlBenchmark(state,
+                     [](benchmark::State &s, const std::string &f) { return ReadStlFloor(s, f, false); });
 }
 BENCHMARK(BM_StlGrid_malloc_fread)->Unit(benchmark::kMillisecond);
 void BM_StlGrid_malloc_fread_hugepages(benchmark::State &state) {
-    GridStlBenchmark(state, [](benchmark::State &s, const std::string &f) { return ReadStlFloor(s, f, true); });
+    GridStlBenchmark(state,
+                     [](benchmark::State &s, const std::string &f) { return ReadStlFloor(s, f, true); });
 }
 BENCHMARK(BM_StlGrid_malloc_fread_hugepages)->Unit(benchmark::kMillisecond);
 
@@ -264,7 +274,8 @@ BENCHMARK(BM_TriangleAdjacencyGrid)->Unit(benchmark::kMillisecond);
 // Euler characteristic (an edge count) on the grid.
 void BM_EulerCharacteristicGrid(benchmark::State &state) {
     const MeshData &grid = TopologyGrid();
-    for (auto _ : state) benchmark::DoNotOptimize(EulerCharacteristic(int(grid.points.size()), grid.triangles));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(EulerCharacteristic(int(grid.points.size()), grid.triangles));
 }
 BENCHMARK(BM_EulerCharacteristicGrid)->Unit(benchmark::kMillisecond);
 

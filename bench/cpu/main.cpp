@@ -75,7 +75,8 @@ int main(int argc, char **argv) {
     for (const Ratio &r : Ratios()) {
         double a = reporter.Median(r.ours, r.what), b = reporter.Median(r.peer, r.what);
         if (a < 0 || b <= 0) continue;
-        if (!header) std::printf("\nratios (medians of this run; the machine may be shared):\n"), header = true;
+        if (!header)
+            std::printf("\nratios (medians of this run; the machine may be shared):\n"), header = true;
         std::printf("  %-40s / %-34s %-12s %6.2f  (goal <= %.2f: %s)\n", r.ours.c_str(), r.peer.c_str(),
                     r.what.c_str(), a / b, r.goal, a / b <= r.goal ? "met" : "NOT met");
     }

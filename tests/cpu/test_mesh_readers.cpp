@@ -120,7 +120,8 @@ TEST(MeshReaders, FloatFastPathNearMidpoints) {
             float fast = 0;
             if (!ParseFloatFast(padded.c_str(), fast)) continue;
             float exact = std::strtof(buf, nullptr);
-            if (fast != exact && wrong++ < 5) ADD_FAILURE() << buf << ": strtof " << exact << ", fast " << fast;
+            if (fast != exact && wrong++ < 5)
+                ADD_FAILURE() << buf << ": strtof " << exact << ", fast " << fast;
         }
     }
     EXPECT_EQ(wrong, 0);
@@ -174,19 +175,21 @@ TEST(MeshReaders, ObjPieceBoundariesEverywhere) {
         "v 2 2 2\nf 1 2 5";  // no newline at the end
     std::string bad = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n\nf 1 2 x\n";
     std::string nul = std::string("v 0 0 0\nv 1 0 0\n# fine\nv 0 1 0 \0\n", 33);
-    std::string files[3] = {dir.Write("good.obj", good), dir.Write("bad.obj", bad), dir.Write("nul.obj", nul)};
+    std::string files[3] = {dir.Write("good.obj", good), dir.Write("bad.obj", bad),
+                            dir.Write("nul.obj", nul)};
     MeshData whole[3];
     ObjInfo wholeInfo;
     std::string wholeError[3];
     bool ok[3];
     for (int f = 0; f < 3; f++)
-        ok[f] = ReadObjInPieces(files[f], whole[f].points, whole[f].triangles, &whole[f].normals, &whole[f].uvs,
-                                &wholeError[f], f == 0 ? &wholeInfo : nullptr, 1 << 20);
+        ok[f] = ReadObjInPieces(files[f], whole[f].points, whole[f].triangles, &whole[f].normals,
+                                &whole[f].uvs, &wholeError[f], f == 0 ? &wholeInfo : nullptr, 1 << 20);
     ASSERT_TRUE(ok[0]) << wholeError[0];
     EXPECT_EQ(whole[0].triangles.size(), 4u);
     EXPECT_EQ(wholeInfo.groups.size(), 1u);
     ASSERT_FALSE(ok[1]);
-    EXPECT_NE(wholeError[1].find("bad.obj:6: malformed vertex index 'x'"), std::string::npos) << wholeError[1];
+    EXPECT_NE(wholeError[1].find("bad.obj:6: malformed vertex index 'x'"), std::string::npos)
+        << wholeError[1];
     ASSERT_FALSE(ok[2]);
     EXPECT_NE(wholeError[2].find("nul.obj:4: binary data"), std::string::npos) << wholeError[2];
     for (size_t piece = 1; piece <= good.size() + 1; piece++) {
@@ -216,8 +219,8 @@ TEST(MeshReaders, ObjLargeFileAcrossPieces) {
     char line[96];
     for (int j = 0; j <= n; j++)
         for (int i = 0; i <= n; i++) {
-            std::snprintf(line, sizeof(line), "v %.6f %.6f %.6f\nvt %.5f %.5f\n", i / double(n), j / double(n),
-                          std::sin(i * 0.1) * 0.01, i / double(n), j / double(n));
+            std::snprintf(line, sizeof(line), "v %.6f %.6f %.6f\nvt %.5f %.5f\n", i / double(n),
+                          j / double(n), std::sin(i * 0.1) * 0.01, i / double(n), j / double(n));
             text += line;
         }
     for (int j = 0; j < n; j++)
@@ -230,8 +233,8 @@ TEST(MeshReaders, ObjLargeFileAcrossPieces) {
     ASSERT_GT(text.size(), 4 * kObjPieceBytes);
     MeshData pieces, whole;
     ASSERT_TRUE(ReadAsciiObj(file, pieces, &error)) << error;
-    ASSERT_TRUE(ReadObjInPieces(file, whole.points, whole.triangles, &whole.normals, &whole.uvs, &error, nullptr,
-                                text.size() + 1))
+    ASSERT_TRUE(ReadObjInPieces(file, whole.points, whole.triangles, &whole.normals, &whole.uvs, &error,
+                                nullptr, text.size() + 1))
         << error;
     EXPECT_EQ(pieces.points.size(), size_t((n + 1) * (n + 1)));
     EXPECT_EQ(pieces.triangles.size(), size_t(2 * n * n));
@@ -293,7 +296,7 @@ TEST(MeshReaders, StlWeldMatchesWeldPoints) {
     std::vector<vec3> pool;
     for (int i = 0; i < 3000; i++) pool.push_back(vec3(float(i % 17), float(i / 17), i % 5 ? 0.0f : -0.0f));
     pool[7].z = -0.0f, pool[8] = vec3(pool[7].x, pool[7].y, 0.0f);  // bitwise different, equal: one point
-    constexpr uint32_t n = 10000;  // more than two read pieces
+    constexpr uint32_t n = 10000;                                   // more than two read pieces
     std::string bytes(80, 'x');
     bytes.append(reinterpret_cast<const char *>(&n), 4);
     std::vector<vec3> soup;

@@ -42,7 +42,6 @@ bool WriteFileAtomically(const std::string &filename, const std::string &bytes, 
     return Fail(error, filename, 0, "cannot write: " + why);
 }
 
-
 // ---------------------------------------------------------------- STL
 
 // Fills points/normals from ASCII STL text: one or more "solid ... endsolid" blocks of
@@ -159,8 +158,8 @@ bool ReadAsciiStl(const std::string &filename, std::vector<vec3> &points, std::v
     if (!ReadWholeFile(filename, bytes, error)) return false;
     const char *d = bytes.data, *s = d;
     while (s < d + bytes.size && (IsBlank(*s) || *s == '\n')) s++;
-    bool ascii = size_t(d + bytes.size - s) >= 5 && std::memcmp(s, "solid", 5) == 0 &&
-                 !std::memchr(d, 0, bytes.size);
+    bool ascii =
+        size_t(d + bytes.size - s) >= 5 && std::memcmp(s, "solid", 5) == 0 && !std::memchr(d, 0, bytes.size);
     if (ascii) {
         if (!ParseAsciiSTL(bytes, filename, points, normals, error)) return false;
         if (points.empty()) return Fail(error, filename, 0, "ASCII STL with no facets");
@@ -228,7 +227,8 @@ public:
         constexpr size_t kAhead = 16;
         hashes.resize(3 * size_t(m));
         for (size_t i = 0; i < hashes.size(); i++) hashes[i] = Hash(f + 12 * (i / 3) + 3 + 3 * (i % 3));
-        for (size_t i = 0; i < kAhead && i < hashes.size(); i++) __builtin_prefetch(&slots[hashes[i] >> shift]);
+        for (size_t i = 0; i < kAhead && i < hashes.size(); i++)
+            __builtin_prefetch(&slots[hashes[i] >> shift]);
         for (uint32_t t = 0; t < m; t++) {
             int3 tri;
             for (int k = 0; k < 3; k++) {
@@ -339,7 +339,8 @@ bool ReadSTL(const std::string &filename, std::vector<vec3> &points, std::vector
                 if (!ReadAsciiStl(filename, all, normals, error)) return false;
                 PointWelder weld(points, all.size() / 6 + 16);
                 for (size_t i = 0; i < all.size(); i += 3)
-                    triangles.push_back(int3(weld.Add(&all[i].x), weld.Add(&all[i + 1].x), weld.Add(&all[i + 2].x)));
+                    triangles.push_back(
+                        int3(weld.Add(&all[i].x), weld.Add(&all[i + 1].x), weld.Add(&all[i + 2].x)));
                 return true;
             }
             // a closed mesh has about half as many points as triangles; a triangle soup three times as many

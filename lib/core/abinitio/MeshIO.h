@@ -25,7 +25,8 @@ bool ReadSTL(const std::string &filename, std::vector<vec3> &points, std::vector
              std::string *error = nullptr);
 
 // Reads an STL file as an indexed mesh for glDrawElements: bit-identical points are welded into one
-// (0 and -0 count as equal), so a closed STL model becomes a closed indexed mesh.
+// (0 and -0 count as equal; the first seen is kept), so a closed STL model becomes a closed indexed
+// mesh. Points are numbered in the order they first appear.
 bool ReadSTL(const std::string &filename, std::vector<vec3> &points, std::vector<int3> &triangles,
              std::string *error = nullptr);
 
@@ -53,8 +54,9 @@ struct ObjInfo {
 // Reads an ASCII OBJ file (sec 15.2). Faces may use v, v/vt, v//vn or v/vt/vn corners with
 // 1-based or negative (relative) indices; polygons are split into fans (0,i,i+1). Each distinct
 // corner triplet becomes one vertex, so triangles index points, normals and uvs alike and are ready for
-// glDrawElements. Only the attributes asked for take part: with normals == nullptr the vn indices are
-// neither read into the triplet nor range-checked (so needless vertex splits are avoided). When some
+// glDrawElements. Only the attributes asked for take part: with normals == nullptr the vn lines are
+// counted but not parsed, and the vn indices are neither read into the triplet nor range-checked (so
+// needless vertex splits are avoided); likewise vt with uvs == nullptr. When some
 // corners lack an attribute that others have, those vertices get (0,0,0) or (0,0).
 // A file with no faces gives its points only (a point cloud). Other statements (o, g, s, usemtl,
 // mtllib, l, p, vp, ...) are accepted and ignored; `info`, when given, collects groups and materials.

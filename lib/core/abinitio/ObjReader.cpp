@@ -285,7 +285,8 @@ struct ObjParser {
         p++;
         int n = int(face.size());
         if (n < 3) {
-            problem = "face with " + std::to_string(n) + " corner" + (n == 1 ? "" : "s") + " (needs at least 3)";
+            problem =
+                "face with " + std::to_string(n) + " corner" + (n == 1 ? "" : "s") + " (needs at least 3)";
             return false;
         }
         if (n == 3) {
@@ -530,8 +531,8 @@ bool ParseFile(const std::string &filename, ObjParser &parser, size_t pieceBytes
     if (size == 0) return Fail(error, filename, 0, "empty file");
     parser.maxIndex = int(std::min<size_t>(size / 8 + 1, INT32_MAX));
     unsigned char mark[2] = {0, 0};
-    if (size >= 2 && pread(fd, mark, 2, 0) == 2 && ((mark[0] == 0xFE && mark[1] == 0xFF) ||
-                                                   (mark[0] == 0xFF && mark[1] == 0xFE)))
+    if (size >= 2 && pread(fd, mark, 2, 0) == 2 &&
+        ((mark[0] == 0xFE && mark[1] == 0xFF) || (mark[0] == 0xFF && mark[1] == 0xFE)))
         return ParseUtf16(filename, parser, error) && parser.Finish();
     if (size > 4 * pieceBytes && size > (1u << 20)) parser.Reserve(EstimateCounts(fd, size));
     return ParsePieces(fd, size, pieceBytes, parser, filename, error) && parser.Finish();
@@ -553,7 +554,8 @@ void Output(ObjParser &parser, std::vector<vec3> &points, std::vector<int3> &tri
     for (const CornerKey &k : keys) anyNormal |= k.vn >= 0, anyUv |= k.vt >= 0;
     if (normals && anyNormal) {
         ReserveLarge(*normals, n);
-        for (const CornerKey &k : keys) normals->push_back(k.vn >= 0 ? parser.fileNormals[size_t(k.vn)] : vec3());
+        for (const CornerKey &k : keys)
+            normals->push_back(k.vn >= 0 ? parser.fileNormals[size_t(k.vn)] : vec3());
     }
     if (uvs && anyUv) {
         ReserveLarge(*uvs, n);

@@ -51,10 +51,10 @@ inline int ReadDigits(const char *&p, uint64_t &value) {
 
 }  // namespace detail
 
-// Parses [+-]digits[.digits][(e|E)[+-]digits] at p (readable 16 bytes past the text) into out and returns the end of the number, or
-// nullptr when this fast path declines (see above). The result is the float nearest the decimal value,
-// as strtof gives: a mantissa of at most 2^53 is an exact double, and so is 10^k for k <= 22, while
-// 10^-k is within half an ulp; so one multiply gives a double within 2 ulps of the decimal value, and
+// Parses [+-]digits[.digits][(e|E)[+-]digits] at p (readable 16 bytes past the text) into out and returns the
+// end of the number, or nullptr when this fast path declines (see above). The result is the float nearest the
+// decimal value, as strtof gives: a mantissa of at most 2^53 is an exact double, and so is 10^k for k <= 22,
+// while 10^-k is within half an ulp; so one multiply gives a double within 2 ulps of the decimal value, and
 // rounding that double to float gives the float nearest the value unless the double lies within a few
 // ulps of a midpoint between two floats, which is declined (about one number in 60 million).
 inline const char *ParseFloatFast(const char *p, float &out) {
@@ -85,15 +85,18 @@ inline const char *ParseFloatFast(const char *p, float &out) {
         return p;
     }
     if (mantissa > (uint64_t(1) << 53) || exponent < -22 || exponent > 22) return nullptr;
-    double d = double(mantissa) * (exponent < 0 ? detail::kPow10Negative[-exponent] : detail::kPow10[exponent]);
-    // a double with its low 29 bits 1000...0 is halfway between two floats (1e-22 <= d < 1e38: normal)
+    double d =
+        double(mantissa) * (exponent < 0 ? detail::kPow10Negative[-exponent] : detail::kPow10[exponent]);
+    // a double with its low 29 bits 1000...0 is halfway between two floats (1e-22 <= d < 1e38: normal);
+    // declined within 4 ulps of that, twice the product's error
     if (((std::bit_cast<uint64_t>(d) & 0x1FFFFFFF) - (0x10000000 - 4)) < 9) return nullptr;
     out = float(negative ? -d : d);
     return p;
 }
 
-// Parses [+-]digits at p (readable 16 bytes past the text; at most 9 digits, so no overflow) into out and returns the end, or nullptr
-// when it declines (no digits, or more than 9: the caller's exact parser decides).
+// Parses [+-]digits at p (readable 16 bytes past the text; at most 9 digits, so no overflow) into out and
+// returns the end, or nullptr when it declines (no digits, or more than 9: the caller's exact parser
+// decides).
 inline const char *ParseIntFast(const char *p, int &out) {
     bool negative = *p == '-';
     p += (*p == '-' || *p == '+');
