@@ -205,7 +205,9 @@ TEST(MeshReaders, ObjPieceBoundariesEverywhere) {
             EXPECT_EQ(m.triangles, whole[f].triangles) << "piece " << piece;
             EXPECT_EQ(m.normals, whole[f].normals) << "piece " << piece;
             EXPECT_EQ(m.uvs, whole[f].uvs) << "piece " << piece;
-            if (f == 0) EXPECT_EQ(info.mtllibs, wholeInfo.mtllibs) << "piece " << piece;
+            if (f == 0) {
+                EXPECT_EQ(info.mtllibs, wholeInfo.mtllibs) << "piece " << piece;
+            }
         }
     }
 }

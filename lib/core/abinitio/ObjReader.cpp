@@ -114,15 +114,15 @@ struct ObjCounts {
     size_t v = 0, vt = 0, vn = 0, triangles = 0;
 };
 
-// Estimates the counts of a large file from 256 samples of 4 KB spread evenly over it (each counted
-// from its first whole line), with a margin: reserving that much is free, since memory never touched
-// costs nothing, while growing an array copies it into fresh memory.
+// Estimates the counts of a large file from samples of 4 KB spread evenly over it (each counted from
+// its first whole line; one for every 64 KB, at most 256), with a margin: reserving that much is free,
+// since memory never touched costs nothing, while growing an array copies it into fresh memory.
 ObjCounts EstimateCounts(int fd, size_t size) {
-    constexpr int kSamples = 256;
+    const int samples = int(std::clamp<size_t>(size >> 16, 16, 256));
     char buf[4096];
     double v = 0, vt = 0, vn = 0, triangles = 0, sampled = 0;
-    for (int s = 0; s < kSamples; s++) {
-        ssize_t got = pread(fd, buf, sizeof(buf), off_t(size / kSamples * size_t(s)));
+    for (int s = 0; s < samples; s++) {
+        ssize_t got = pread(fd, buf, sizeof(buf), off_t(size / size_t(samples) * size_t(s)));
         if (got <= 0) continue;
         const char *p = buf, *end = buf + got;
         if (s > 0 && !(p = static_cast<const char *>(std::memchr(p, '\n', size_t(end - p))))) continue;
