@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes the mesh readers' benchmark files (bench/cpu/bench_mesh_io.cpp) into a folder, never into the
 repository: grid.obj, a 1000 x 1000 quad grid written as 2,000,000 triangles with 1,002,001 v, vt and
-vn lines and "f a/a/a b/b/b c/c/c" faces (about 220 MB), and grid.stl, a binary STL of a 1000 x 500
+vn lines and "f a/a/a b/b/b c/c/c" faces (210 MB), and grid.stl, a binary STL of a 1000 x 500
 quad grid (1,000,000 triangles, 50 MB). Files already there are kept.
 
 usage: bench/make_meshes.py FOLDER
