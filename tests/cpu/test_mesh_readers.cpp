@@ -290,7 +290,8 @@ TEST(MeshReaders, ObjManyTripletsOfOnePoint) {
 }
 
 // The weld as the binary STL is read gives what WeldPoints gives on the triangle soup: across read
-// pieces, with 0 and -0 as one point; and a non-finite number far into the file is named by triangle.
+// pieces, with 0 and -0 as one point, numbered in order of first sight, and ASCII STL alike; and a
+// non-finite number far into the file is named by its triangle.
 TEST(MeshReaders, StlWeldMatchesWeldPoints) {
     TempDir dir;
     std::mt19937 rng(11);
@@ -325,6 +326,16 @@ TEST(MeshReaders, StlWeldMatchesWeldPoints) {
             EXPECT_EQ(points[triangles[t][k]], soup[3 * t + k]);
             EXPECT_EQ(triangles[t][k], remap[3 * t + k]);  // numbered in order of first sight, as WeldPoints
         }
+    // the same soup as ASCII STL (read whole, welded after): the same numbering
+    std::vector<int3> identity;
+    for (int t = 0; t < int(n); t++) identity.push_back(int3(3 * t, 3 * t + 1, 3 * t + 2));
+    std::string ascii = (dir.path / "soup_ascii.stl").string();
+    ASSERT_TRUE(WriteSTL(ascii, soup, identity, false, &error)) << error;
+    std::vector<vec3> asciiPoints;
+    std::vector<int3> asciiTriangles;
+    ASSERT_TRUE(ReadSTL(ascii, asciiPoints, asciiTriangles, &error)) << error;
+    EXPECT_EQ(asciiPoints, points);
+    EXPECT_EQ(asciiTriangles, triangles);
     // a NaN in triangle 9000, past the first pieces
     float nan = NAN;
     std::memcpy(bytes.data() + 84 + 50 * 8999 + 20, &nan, 4);

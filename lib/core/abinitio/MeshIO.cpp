@@ -338,9 +338,10 @@ bool ReadSTL(const std::string &filename, std::vector<vec3> &points, std::vector
                 std::vector<vec3> all, normals;
                 if (!ReadAsciiStl(filename, all, normals, error)) return false;
                 PointWelder weld(points, all.size() / 6 + 16);
-                for (size_t i = 0; i < all.size(); i += 3)
-                    triangles.push_back(
-                        int3(weld.Add(&all[i].x), weld.Add(&all[i + 1].x), weld.Add(&all[i + 2].x)));
+                for (size_t i = 0; i < all.size(); i += 3) {
+                    int a = weld.Add(&all[i].x), b = weld.Add(&all[i + 1].x);  // in order: numbered as seen
+                    triangles.push_back(int3(a, b, weld.Add(&all[i + 2].x)));
+                }
                 return true;
             }
             // a closed mesh has about half as many points as triangles; a triangle soup three times as many
