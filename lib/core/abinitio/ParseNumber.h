@@ -25,7 +25,7 @@ inline bool IsDigit(char c) { return unsigned(c - '0') < 10; }
 // Reads the run of decimal digits at p, eight bytes at a time (a SWAR parse: the text must be readable
 // 16 bytes past its end), adding them to value; returns how many there were. Past 19 digits the value
 // is meaningless and the caller declines.
-inline int ReadDigits(const char *&p, uint64_t &value) {
+[[gnu::always_inline]] inline int ReadDigits(const char *&p, uint64_t &value) {
     int count = 0;
     for (;;) {
         uint64_t chunk;
@@ -57,7 +57,7 @@ inline int ReadDigits(const char *&p, uint64_t &value) {
 // while 10^-k is within half an ulp; so one multiply gives a double within 2 ulps of the decimal value, and
 // rounding that double to float gives the float nearest the value unless the double lies within a few
 // ulps of a midpoint between two floats, which is declined (about one number in 60 million).
-inline const char *ParseFloatFast(const char *p, float &out) {
+[[gnu::always_inline]] inline const char *ParseFloatFast(const char *p, float &out) {
     bool negative = *p == '-';
     p += (*p == '-' || *p == '+');
     uint64_t mantissa = 0;
