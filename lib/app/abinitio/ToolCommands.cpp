@@ -50,15 +50,6 @@ bool ParseTime(const std::string &text, double &time) {
     return !text.empty() && *end == '\0' && time >= 0 && time < 1e7;
 }
 
-// Parses a whole decimal sample count of 0 to 64 (no GL allows more); false for "abc", "4x" or "-1".
-bool ParseSamples(const std::string &text, int &samples) {
-    char *end = nullptr;
-    long n = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || n < 0 || n > 64) return false;
-    samples = int(n);
-    return true;
-}
-
 // Escapes text for HTML.
 std::string Html(const std::string &s) {
     std::string out;
@@ -78,6 +69,14 @@ std::string Html(const std::string &s) {
 }
 
 }  // namespace
+
+bool ParseSamples(const std::string &text, int &samples) {
+    char *end = nullptr;
+    long n = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || n < 0 || n > 64) return false;
+    samples = int(n);
+    return true;
+}
 
 bool ParseSize(const std::string &text, int &width, int &height) {
     int w = 0, h = 0;

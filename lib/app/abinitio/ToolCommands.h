@@ -22,6 +22,10 @@ constexpr int kMaxSizeSide = 8192;
 // Parses "WxH" into width and height of 1 to kMaxSizeSide; false if malformed or too large.
 bool ParseSize(const std::string &text, int &width, int &height);
 
+// Parses a --samples count: a whole decimal number of 0 to 64 (no GL allows more); false for "abc",
+// "4x" or "-1".
+bool ParseSamples(const std::string &text, int &samples);
+
 // The message for a --size value that ParseSize refused: what is wrong with text, in words.
 std::string SizeError(const std::string &text);
 

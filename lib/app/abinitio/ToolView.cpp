@@ -1,12 +1,23 @@
 // abinitio view: one mesh file (OBJ or STL) in a window or rendered to a PNG, with the mesh demo's
-// shading (sec. 15): drag rotates, shift-drag moves, wheel dollies; F faceted, C back-face culling.
+// shading (sec. 15): drag rotates, shift-drag moves, wheel dollies; F faceted, C back-face culling,
+// E the Euler characteristic V-E+F in the label.
+// Big meshes are made fast to show: an STL is not welded (drawn faceted, it looks the same), the
+// arrays are moved rather than copied, the label's V-E+F waits until after the first frame (window)
+// or a key (E), and multisampling is off by default.
 #include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <mutex>
+#include <optional>
+#include <thread>
 
 #include "abinitio/Camera.h"
 #include "abinitio/Headless.h"
 #include "abinitio/Main.h"
 #include "abinitio/Mesh.h"
+#include "abinitio/MeshTopology.h"
 #include "abinitio/Text.h"
 #include "abinitio/ToolCommands.h"
 #include "abinitio/ToolOptions.h"
@@ -16,19 +27,74 @@ namespace abinitio::tool {
 
 namespace {
 
+// Meshes of more triangles than this are big: 4x multisampling would cost them about a second per
+// million triangles on llvmpipe, and V-E+F (welding the points first) about half a second.
+constexpr size_t kBigMesh = 200000;
+
 // What the viewer shows; set before the viewer demo is created.
 struct ViewSettings {
     std::string mesh, texture;
     bool faceted = false;
+    bool window = false;  // in a window V-E+F is found after the first frame; for --out only on key E
+    int samples = 4;
+    MeshData data;  // read before the GL context exists, so its size can choose the sample count
 } settings;
+
+// Says on stderr what is being done when it takes longer than a second, and then how long it took.
+class SlowStepNotice {
+public:
+    explicit SlowStepNotice(std::string step) : step(std::move(step)), watcher([this] { Watch(); }) {}
+    ~SlowStepNotice() {
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            done = true;
+        }
+        wake.notify_one();
+        watcher.join();
+        std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+        if (said) std::fprintf(stderr, "abinitio view: %s: done in %.1f s\n", step.c_str(), took.count());
+    }
+
+private:
+    // Waits a second for the step to end; if it has not, says what it is.
+    void Watch() {
+        std::unique_lock<std::mutex> lock(mutex);
+        if (wake.wait_for(lock, std::chrono::seconds(1), [this] { return done; })) return;
+        said = true;
+        std::fprintf(stderr, "abinitio view: %s ...\n", step.c_str());
+    }
+    std::string step;
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+    std::mutex mutex;
+    std::condition_variable wake;
+    bool done = false, said = false;
+    std::thread watcher;  // last, so it starts once the rest is ready
+};
+
+// The file name without its folders.
+std::string BaseName(const std::string &path) {
+    size_t slash = path.find_last_of('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+bool IsStl(const std::string &path) {
+    std::string tail = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+    std::transform(tail.begin(), tail.end(), tail.begin(), [](unsigned char c) { return std::tolower(c); });
+    return tail == ".stl";
+}
 
 // A demo outside the registry: the mesh of `settings`, through the Camera.
 class MeshViewer : public Demo {
 public:
-    // Reads the mesh (and texture); a bad file fails Init with the reader's message, which names it.
+    // Buffers the mesh read beforehand (and reads the texture); a bad texture fails Init with the
+    // reader's message, which names it.
     bool Init() override {
         std::string error;
-        if (!mesh.Read(settings.mesh, &error)) return Fail(error);
+        big = settings.data.triangles.size() > kBigMesh;
+        {
+            SlowStepNotice notice("buffering " + BaseName(settings.mesh));
+            if (!mesh.Set(std::move(settings.data))) return Fail(settings.mesh + ": bad triangle index");
+        }
         if (!settings.texture.empty() && !mesh.ReadTexture(settings.texture, &error)) return Fail(error);
         // A texture needs uvs; an STL (or an OBJ without vt) would otherwise render plain without a word.
         if (!settings.texture.empty() && mesh.uvs.empty())
@@ -37,21 +103,30 @@ public:
                          "not shown\n",
                          settings.mesh.c_str(), settings.texture.c_str());
         mesh.style.color = vec3(.75f, .78f, .85f);
-        if (settings.faceted) mesh.style.faceted = true;  // STL files are faceted already
-        size_t slash = settings.mesh.find_last_of('/');
-        label = (slash == std::string::npos ? settings.mesh : settings.mesh.substr(slash + 1)) + ": " +
-                std::to_string(mesh.points.size()) + " vertices, " + std::to_string(mesh.triangles.size()) +
-                " triangles, V-E+F = " + std::to_string(mesh.Euler());
+        stl = IsStl(settings.mesh);
+        mesh.style.faceted = settings.faceted || stl;  // an STL model's facets are its shape (sec 15.1)
+        if (!big) FindTopology();
         return true;
     }
     void Resize(int width, int height) override { camera.Resize(width, height); }
     void Display(double) override {
+        if (frames == 1 && settings.window && !euler) FindTopology();  // the first frame is on screen
+        if (settings.samples > 0)
+            glEnable(GL_MULTISAMPLE);
+        else
+            glDisable(GL_MULTISAMPLE);  // a window's framebuffer is multisampled regardless
         glClearColor(.18f, .2f, .24f, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glEnable(GL_DEPTH_TEST);
-        mesh.Display(camera);
+        if (frames++ == 0 && big) {
+            SlowStepNotice notice("drawing " + std::to_string(mesh.triangles.size()) + " triangles");
+            mesh.Display(camera);
+            glFinish();  // the drawing happens here, not in the call
+        } else {
+            mesh.Display(camera);
+        }
         float size = std::clamp(float(Height()) / 30, 8.f, 16.f);
-        RenderText(size * .6f, Height() - 1.5f * size, vec3(1, 1, 1), size, "%s", label.c_str());
+        RenderText(size * .6f, Height() - 1.5f * size, vec3(1, 1, 1), size, "%s", Label().c_str());
     }
     void MouseButton(float x, float y, int button, bool down, int mods) override {
         if (down)
@@ -66,18 +141,35 @@ public:
     void Key(int key, int) override {
         if (key == 'F') mesh.style.faceted = !mesh.style.faceted;
         if (key == 'C') mesh.style.cullBackFaces = !mesh.style.cullBackFaces;
+        if (key == 'E' && !euler) FindTopology();
     }
 
 private:
+    // Welds the points (an STL is read unwelded, an OBJ split at seams) and finds V-E+F of the surface.
+    void FindTopology() {
+        SlowStepNotice notice("finding V-E+F");
+        std::vector<int> remap;
+        weldedPoints = WeldPoints(mesh.points, remap);
+        euler = EulerCharacteristic(weldedPoints, RemapTriangles(mesh.triangles, remap));
+    }
+    // "file: V vertices, T triangles, V-E+F = X": an OBJ's vertices as read, an STL's once welded.
+    std::string Label() const {
+        std::string text = BaseName(settings.mesh) + ": ";
+        if (!stl || euler) text += std::to_string(stl ? weldedPoints : int(mesh.points.size())) + " vertices, ";
+        text += std::to_string(mesh.triangles.size()) + " triangles, V-E+F ";
+        return text + (euler ? "= " + std::to_string(*euler) : "(key E)");
+    }
     Mesh mesh;
-    std::string label;
+    bool big = false, stl = false;
+    int frames = 0, weldedPoints = 0;
+    std::optional<int> euler;  // found before the first frame for a small mesh, later for a big one
     Camera camera{1, 1, vec3(15, -30, 0), vec3(0, 0, -5), 30};
 };
 
 }  // namespace
 
 int View(const Args &args) {
-    Options o(args, {"--texture", "--out", "--size"}, {"--faceted"});
+    Options o(args, {"--texture", "--out", "--size", "--samples"}, {"--faceted"});
     if (!o.error.empty()) {
         std::fprintf(stderr, "abinitio view: %s (see 'abinitio view --help')\n", o.error.c_str());
         return 2;
@@ -86,27 +178,48 @@ int View(const Args &args) {
         PrintHelp(
             "usage: abinitio view FILE.obj|FILE.stl [--texture IMAGE] [--faceted] [--out FILE.png] [--size "
             "WxH]\n"
+            "                     [--samples N]\n"
             "  shows a mesh in a window (drag: rotate, shift-drag: move, wheel: dolly, F: faceted,\n"
-            "  C: back-face culling), or with --out renders it headless to a PNG (default 512x512).");
+            "  C: back-face culling, E: V-E+F), or with --out renders it headless to a PNG (default 512x512).\n"
+            "  --samples N: multisampling, 0 for none; the default is 4 up to 200000 triangles and 0 above\n"
+            "  (4x costs about a second per million triangles here). In a window any N > 0 gives its 4.\n"
+            "  V-E+F of a mesh above 200000 triangles is found after the first frame (window) or on key E.");
         return 0;
     }
     if (o.positional.size() != 1) {
         std::fprintf(stderr, "abinitio view: needs exactly one mesh file (see 'abinitio view --help')\n");
         return 2;
     }
-    settings = {o.positional[0], o.Get("--texture"), o.Has("--faceted")};
-    DemoInfo info{.id = "view", .chapter = 15, .section = "15.2", .title = "view " + settings.mesh};
-    info.create = [] { return std::unique_ptr<Demo>(new MeshViewer); };
-    int width = 512, height = 512;
+    int width = 512, height = 512, samples = -1;
     if (o.Has("--size") && !ParseSize(o.Get("--size"), width, height)) {
         std::fprintf(stderr, "abinitio view: %s\n", SizeError(o.Get("--size")).c_str());
         return 2;
     }
-    if (!o.Has("--out")) {
-        if (!DisplayAvailable()) {
-            std::fprintf(stderr, "abinitio view: no display (DISPLAY is not set); add --out FILE.png\n");
-            return 1;
-        }
+    if (o.Has("--samples") && !ParseSamples(o.Get("--samples"), samples)) {
+        std::fprintf(stderr, "abinitio view: bad --samples '%s', expected a count from 0 to 64\n",
+                     o.Get("--samples").c_str());
+        return 2;
+    }
+    bool window = !o.Has("--out");
+    if (window && !DisplayAvailable()) {
+        std::fprintf(stderr, "abinitio view: no display (DISPLAY is not set); add --out FILE.png\n");
+        return 1;
+    }
+    settings = {o.positional[0], o.Get("--texture"), o.Has("--faceted"), window};
+    std::string error;
+    bool read = false;
+    {
+        SlowStepNotice notice("reading " + settings.mesh);
+        read = ReadMeshFile(settings.mesh, settings.data, {.weldStl = false}, &error);
+    }
+    if (!read) {
+        std::fprintf(stderr, "abinitio view: %s\n", error.c_str());
+        return 1;
+    }
+    settings.samples = samples >= 0 ? samples : settings.data.triangles.size() > kBigMesh ? 0 : 4;
+    DemoInfo info{.id = "view", .chapter = 15, .section = "15.2", .title = "view " + settings.mesh};
+    info.create = [] { return std::unique_ptr<Demo>(new MeshViewer); };
+    if (window) {
         WindowOptions w;
         w.info = &info;
         w.width = width, w.height = height;
@@ -115,8 +228,8 @@ int View(const Args &args) {
     RenderRequest r;
     r.info = &info;
     r.width = width, r.height = height;
+    r.samples = settings.samples;
     RenderResult result;
-    std::string error;
     if (!RenderDemo(r, result, &error) || !WritePNG(o.Get("--out"), result.image, &error)) {
         std::fprintf(stderr, "abinitio view: %s\n", error.c_str());
         return 1;

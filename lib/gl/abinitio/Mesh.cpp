@@ -135,29 +135,44 @@ void Mesh::Unlink() noexcept {
     children.clear();
 }
 
-// Reads into temporaries first, so a failure leaves the mesh as it was.
-bool Mesh::Read(const std::string &filename, std::string *error, bool standardize) {
+bool ReadMeshFile(const std::string &filename, MeshData &data, const MeshReadOptions &options,
+                  std::string *error) {
     std::string why, ext = Extension(filename);
-    std::vector<vec3> pts, nrms;
-    std::vector<vec2> uv;
-    std::vector<int3> tris;
-    bool stl = ext == ".stl";
+    MeshData m;
     if (ext == ".obj") {
-        if (!ReadAsciiObj(filename, pts, tris, &nrms, &uv, &why)) return Report(why, error), false;
-    } else if (stl) {
-        if (!ReadSTL(filename, pts, tris, &why)) return Report(why, error), false;
+        if (!ReadAsciiObj(filename, m, &why)) return Report(why, error), false;
+    } else if (ext == ".stl" && options.weldStl) {
+        if (!ReadSTL(filename, m.points, m.triangles, &why)) return Report(why, error), false;
+    } else if (ext == ".stl") {
+        // three points per facet, each with the facet's normal: triangle i is points 3i, 3i+1, 3i+2
+        if (!ReadSTL(filename, m.points, m.normals, &why)) return Report(why, error), false;
+        m.triangles.resize(m.points.size() / 3);
+        for (size_t i = 0; i < m.triangles.size(); i++)
+            m.triangles[i] = int3(int(3 * i), int(3 * i + 1), int(3 * i + 2));
     } else {
         return Report(filename + ": not a mesh file (expected .obj or .stl)", error), false;
     }
-    if (tris.empty()) return Report(filename + ": no triangles", error), false;
-    if (standardize) SetUnitSize(pts);
+    if (m.triangles.empty()) return Report(filename + ": no triangles", error), false;
+    if (options.standardize) SetUnitSize(m.points);
     // the reader splits a point wherever its uv differs (a texture seam): smooth across it, or the
     // seam shades as a crease and cracks open when displaced along the normals
-    if (nrms.size() != pts.size()) SetVertexNormalsByPosition(pts, tris, nrms);
-    if (!Set(pts, tris, &nrms, &uv)) return Report(filename + ": bad triangle index", error), false;
-    if (stl) style.faceted = true;  // an STL model's facets are its shape (sec 15.1)
-    file = filename;
+    if (m.normals.size() != m.points.size()) SetVertexNormalsByPosition(m.points, m.triangles, m.normals);
+    data = std::move(m);
     if (error) error->clear();
+    return true;
+}
+
+bool Mesh::Read(const std::string &filename, std::string *error, bool standardize) {
+    return Read(filename, MeshReadOptions{.standardize = standardize}, error);
+}
+
+// Reads into temporaries first, so a failure leaves the mesh as it was.
+bool Mesh::Read(const std::string &filename, const MeshReadOptions &options, std::string *error) {
+    MeshData data;
+    if (!ReadMeshFile(filename, data, options, error)) return false;
+    if (!Set(std::move(data))) return Report(filename + ": bad triangle index", error), false;
+    if (Extension(filename) == ".stl") style.faceted = true;  // an STL model's facets are its shape (sec 15.1)
+    file = filename;
     return true;
 }
 
@@ -173,19 +188,22 @@ bool Mesh::ReadTexture(const std::string &filename, std::string *error) {
 
 bool Mesh::Set(const std::vector<vec3> &pts, const std::vector<int3> &tris, const std::vector<vec3> *nrms,
                const std::vector<vec2> *uv) {
-    int n = int(pts.size());
-    for (const int3 &t : tris)
+    MeshData data{pts, {}, {}, tris};
+    if (nrms) data.normals = *nrms;
+    if (uv) data.uvs = *uv;
+    return Set(std::move(data));
+}
+
+bool Mesh::Set(MeshData &&data) {
+    int n = int(data.points.size());
+    for (const int3 &t : data.triangles)
         if (t.i1 < 0 || t.i2 < 0 || t.i3 < 0 || t.i1 >= n || t.i2 >= n || t.i3 >= n) return Clear(), false;
-    points = pts;
-    triangles = tris;
-    if (nrms && nrms->size() == pts.size())
-        normals = *nrms;
-    else
-        SetVertexNormals(points, triangles, normals);
-    if (uv && uv->size() == pts.size())
-        uvs = *uv;
-    else
-        uvs.clear();
+    points = std::move(data.points);
+    triangles = std::move(data.triangles);
+    normals = std::move(data.normals);
+    uvs = std::move(data.uvs);
+    if (normals.size() != points.size()) SetVertexNormals(points, triangles, normals);
+    if (uvs.size() != points.size()) uvs.clear();
     file.clear();
     Buffer();
     return true;

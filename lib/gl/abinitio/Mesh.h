@@ -13,9 +13,24 @@
 
 #include "abinitio/Camera.h"
 #include "abinitio/GLObjects.h"
+#include "abinitio/MeshIO.h"
 #include "abinitio/VecMat.h"
 
 namespace abinitio {
+
+// How a mesh file is read (ReadMeshFile, Mesh::Read).
+struct MeshReadOptions {
+    bool standardize = true;  // fit the points into +/-1 (sec 10.2)
+    // STL only: weld bit-identical points into one, so the mesh is indexed and closed (sec 15.1). Off,
+    // each facet keeps its own three points and the file's facet normal: the same picture (an STL is
+    // drawn faceted), read without the cost of welding, for a viewer that only displays it.
+    bool weldStl = true;
+};
+
+// Reads an .obj or .stl file into plain arrays as Mesh::Read does (normals computed when the file has
+// none), without GL, so a caller can read before it has a context. False with *error naming the file.
+bool ReadMeshFile(const std::string &filename, MeshData &data, const MeshReadOptions &options = {},
+                  std::string *error = nullptr);
 
 // How a Mesh is shaded; every field is a uniform of the mesh shader or a GL state set around the draw.
 struct MeshStyle {
@@ -60,6 +75,8 @@ public:
     // On failure returns false with *error (or stderr when null) naming the file, and the mesh is left
     // exactly as it was (a fresh mesh stays empty and Display draws nothing).
     bool Read(const std::string &filename, std::string *error = nullptr, bool standardize = true);
+    // Read with options (e.g. an STL not welded); file is filename on success.
+    bool Read(const std::string &filename, const MeshReadOptions &options, std::string *error = nullptr);
     // Loads a texture image for the uvs (on texture unit 0 when drawn). False with *error if unreadable;
     // the previous texture (if any) is kept.
     bool ReadTexture(const std::string &filename, std::string *error = nullptr);
@@ -67,6 +84,9 @@ public:
     // False (mesh cleared) if a triangle indexes outside points.
     bool Set(const std::vector<vec3> &points, const std::vector<int3> &triangles,
              const std::vector<vec3> *normals = nullptr, const std::vector<vec2> *uvs = nullptr);
+    // Takes the arrays of data without copying them (normals computed when empty or the wrong size)
+    // and buffers them. False (mesh cleared) if a triangle indexes outside points.
+    bool Set(MeshData &&data);
     // Empties the mesh and deletes its GL objects (the texture, transforms and links stay).
     void Clear();
     // (Re)uploads points, normals, uvs and triangles into the mesh's VAO/VBO/EBO.
