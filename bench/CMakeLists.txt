@@ -17,3 +17,6 @@ if(BENCH_GL_SOURCES)
   add_executable(bench_gl ${BENCH_GL_SOURCES})
   target_link_libraries(bench_gl PRIVATE abinitio_demos abinitio_app benchmark::benchmark_main)
 endif()
+# the meshes bench/compare_f3d.sh views with abinitio and f3d
+add_executable(gen_view_meshes gen_view_meshes.cpp)
+target_link_libraries(gen_view_meshes PRIVATE abinitio_core)

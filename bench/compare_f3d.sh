@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# compare_f3d.sh: the whole `abinitio view FILE --out x.png --size 512x512` command beside f3d's
+# `f3d --output x.png --resolution 512,512 FILE` (Debian f3d, installed with apt when missing), on a
+# 1 M-triangle binary STL and a ~200 MB OBJ made by gen_view_meshes into a temporary folder.
+# Each command runs N times as a fresh process, the two alternating so that load on a shared machine
+# falls on both alike; prints the medians and the ratio beside the goal (abinitio <= 0.5x f3d).
+# f3d needs an X display: it runs on one Xvfb started here for all runs, so Xvfb's own start-up
+# (which `xvfb-run -a f3d ...` would add to every run) is not counted against f3d.
+# usage: bench/compare_f3d.sh [N=5] [BUILD_DIR=build]
+set -euo pipefail
+runs=${1:-5}
+build=${2:-build}
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+
+# Debian packages only: f3d, and Xvfb for its display.
+missing=()
+command -v f3d >/dev/null || missing+=(f3d)
+command -v Xvfb >/dev/null || missing+=(xvfb)
+if ((${#missing[@]})); then
+    echo "installing ${missing[*]} with apt" >&2
+    sudo=""
+    [[ $(id -u) == 0 ]] || sudo=sudo
+    $sudo apt-get install -y --no-install-recommends "${missing[@]}" >&2
+fi
+cmake --build "$build" --target abinitio gen_view_meshes >&2
+
+work=$(mktemp -d /tmp/compare_f3d.XXXXXX)
+xvfb_pid=""
+cleanup() {
+    [[ -n $xvfb_pid ]] && kill "$xvfb_pid" 2>/dev/null
+    rm -rf "$work"
+}
+trap cleanup EXIT
+echo "generating the meshes in $work" >&2
+"$build/bench/gen_view_meshes" "$work"
+
+# One X server for every f3d run, on the first free display number from 90.
+display=90
+while [[ -e /tmp/.X$display-lock ]]; do display=$((display + 1)); done
+Xvfb ":$display" -noreset -screen 0 1024x768x24 >/dev/null 2>&1 &
+xvfb_pid=$!
+for _ in $(seq 50); do [[ -e /tmp/.X11-unix/X$display ]] && break; sleep 0.1; done
+
+# Seconds (wall clock) that the command given takes; its output goes to $work/last.log.
+seconds() {
+    local start=$EPOCHREALTIME
+    if ! "$@" >"$work/last.log" 2>&1; then
+        echo "failed: $*" >&2
+        cat "$work/last.log" >&2
+        exit 1
+    fi
+    echo "$EPOCHREALTIME - $start" | bc -l
+}
+
+# The median of the numbers given.
+median() { printf '%s\n' "$@" | sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
+
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs); $(date -u +%F)"
+echo "runs: $runs of each, alternating; wall-clock medians in seconds"
+for mesh in torus.stl torus.obj; do
+    ours=() theirs=()
+    for _ in $(seq "$runs"); do
+        ours+=("$(seconds "$build/abinitio" view "$work/$mesh" --out "$work/ours.png" --size 512x512)")
+        theirs+=("$(seconds env DISPLAY=":$display" f3d --output "$work/f3d.png" --resolution 512,512 "$work/$mesh")")
+    done
+    a=$(median "${ours[@]}") f=$(median "${theirs[@]}")
+    printf '%-10s abinitio %6.2f s   f3d %6.2f s   ratio %.2fx (goal <= 0.5x)\n' "$mesh" "$a" "$f" \
+        "$(echo "$a / $f" | bc -l)"
+done
