@@ -13,10 +13,11 @@ build=${2:-build}
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 
-# Debian packages only: f3d, and Xvfb for its display.
+# Debian packages only: f3d, Xvfb for its display, and time.
 missing=()
 command -v f3d >/dev/null || missing+=(f3d)
 command -v Xvfb >/dev/null || missing+=(xvfb)
+[[ -x /usr/bin/time ]] || missing+=(time)
 if ((${#missing[@]})); then
     echo "installing ${missing[*]} with apt" >&2
     sudo=""
@@ -42,29 +43,33 @@ Xvfb ":$display" -noreset -screen 0 1024x768x24 >/dev/null 2>&1 &
 xvfb_pid=$!
 for _ in $(seq 50); do [[ -e /tmp/.X11-unix/X$display ]] && break; sleep 0.1; done
 
-# Seconds (wall clock) that the command given takes; its output goes to $work/last.log.
+# "WALL CPU": the seconds that the command given takes, by the clock and in CPU time (user + system, all
+# its threads); its output goes to $work/last.log.
 seconds() {
-    local start=$EPOCHREALTIME
-    if ! "$@" >"$work/last.log" 2>&1; then
+    if ! /usr/bin/time -f "%e %U %S" -o "$work/time.txt" "$@" >"$work/last.log" 2>&1; then
         echo "failed: $*" >&2
         cat "$work/last.log" >&2
         exit 1
     fi
-    echo "$EPOCHREALTIME - $start" | bc -l
+    awk '{printf "%s %.2f\n", $1, $2 + $3}' "$work/time.txt"
 }
 
 # The median of the numbers given.
 median() { printf '%s\n' "$@" | sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs); $(date -u +%F)"
-echo "runs: $runs of each, alternating; wall-clock medians in seconds"
+echo "runs: $runs of each, alternating; medians in seconds, by the clock and in CPU time (user + system)"
 for mesh in torus.stl torus.obj; do
-    ours=() theirs=()
+    ours=() theirs=() oursCpu=() theirsCpu=()
     for _ in $(seq "$runs"); do
-        ours+=("$(seconds "$build/abinitio" view "$work/$mesh" --out "$work/ours.png" --size 512x512)")
-        theirs+=("$(seconds env DISPLAY=":$display" f3d --output "$work/f3d.png" --resolution 512,512 "$work/$mesh")")
+        read -r wall cpu < <(seconds "$build/abinitio" view "$work/$mesh" --out "$work/ours.png" --size 512x512)
+        [[ -n $wall ]] || exit 1
+        ours+=("$wall") oursCpu+=("$cpu")
+        read -r wall cpu < <(seconds env DISPLAY=":$display" f3d --output "$work/f3d.png" --resolution 512,512 "$work/$mesh")
+        [[ -n $wall ]] || exit 1
+        theirs+=("$wall") theirsCpu+=("$cpu")
     done
-    a=$(median "${ours[@]}") f=$(median "${theirs[@]}")
-    printf '%-10s abinitio %6.2f s   f3d %6.2f s   ratio %.2fx (goal <= 0.5x)\n' "$mesh" "$a" "$f" \
-        "$(echo "$a / $f" | bc -l)"
+    a=$(median "${ours[@]}") f=$(median "${theirs[@]}") ac=$(median "${oursCpu[@]}") fc=$(median "${theirsCpu[@]}")
+    printf '%-10s wall: abinitio %6.2f s, f3d %6.2f s, ratio %.2fx   cpu: abinitio %5.2f s, f3d %5.2f s, ratio %.2fx   (goal <= 0.5x)\n' \
+        "$mesh" "$a" "$f" "$(echo "$a / $f" | bc -l)" "$ac" "$fc" "$(echo "$ac / $fc" | bc -l)"
 done

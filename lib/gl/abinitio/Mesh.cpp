@@ -162,14 +162,10 @@ bool ReadMeshFile(const std::string &filename, MeshData &data, const MeshReadOpt
     return true;
 }
 
-bool Mesh::Read(const std::string &filename, std::string *error, bool standardize) {
-    return Read(filename, MeshReadOptions{.standardize = standardize}, error);
-}
-
 // Reads into temporaries first, so a failure leaves the mesh as it was.
-bool Mesh::Read(const std::string &filename, const MeshReadOptions &options, std::string *error) {
+bool Mesh::Read(const std::string &filename, std::string *error, bool standardize) {
     MeshData data;
-    if (!ReadMeshFile(filename, data, options, error)) return false;
+    if (!ReadMeshFile(filename, data, {.standardize = standardize}, error)) return false;
     if (!Set(std::move(data))) return Report(filename + ": bad triangle index", error), false;
     if (Extension(filename) == ".stl") style.faceted = true;  // an STL model's facets are its shape (sec 15.1)
     file = filename;

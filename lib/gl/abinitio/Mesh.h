@@ -75,8 +75,6 @@ public:
     // On failure returns false with *error (or stderr when null) naming the file, and the mesh is left
     // exactly as it was (a fresh mesh stays empty and Display draws nothing).
     bool Read(const std::string &filename, std::string *error = nullptr, bool standardize = true);
-    // Read with options (e.g. an STL not welded); file is filename on success.
-    bool Read(const std::string &filename, const MeshReadOptions &options, std::string *error = nullptr);
     // Loads a texture image for the uvs (on texture unit 0 when drawn). False with *error if unreadable;
     // the previous texture (if any) is kept.
     bool ReadTexture(const std::string &filename, std::string *error = nullptr);

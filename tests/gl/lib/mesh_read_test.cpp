@@ -1,0 +1,43 @@
+// ReadMeshFile: an STL read without welding keeps three points and the facet normal per facet (what
+// `abinitio view` draws), and welded shares the points of a closed model.
+#include <gtest/gtest.h>
+
+#include "../Harness.h"
+#include "abinitio/Mesh.h"
+
+namespace abinitio::test {
+namespace {
+
+TEST(ReadMeshFile, StlUnweldedKeepsThreePointsAndTheNormalPerFacet) {
+    // a tetrahedron: 4 points, 4 outward-facing triangles
+    std::vector<vec3> points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    std::vector<int3> triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+    std::string stl = OutputDir() + "/read-mesh-file.stl", error;
+    ASSERT_TRUE(WriteSTL(stl, points, triangles, true, &error)) << error;
+
+    MeshData welded, unwelded;
+    ASSERT_TRUE(ReadMeshFile(stl, welded, {.standardize = false}, &error)) << error;
+    EXPECT_EQ(welded.points.size(), 4u);
+    ASSERT_TRUE(ReadMeshFile(stl, unwelded, {.standardize = false, .weldStl = false}, &error)) << error;
+    ASSERT_EQ(unwelded.points.size(), 12u);
+    ASSERT_EQ(unwelded.normals.size(), 12u);
+    ASSERT_EQ(unwelded.triangles.size(), 4u);
+    for (int i = 0; i < 4; i++) {
+        EXPECT_TRUE(unwelded.triangles[size_t(i)] == int3(3 * i, 3 * i + 1, 3 * i + 2)) << "triangle " << i;
+        // the points are the file's, in its order
+        for (int k = 0; k < 3; k++) {
+            vec3 expected = points[size_t(triangles[size_t(i)][k])], got = unwelded.points[size_t(3 * i + k)];
+            EXPECT_TRUE(got.x == expected.x && got.y == expected.y && got.z == expected.z) << 3 * i + k;
+        }
+    }
+    // the fourth facet's normal points away from the origin, along (1, 1, 1)
+    vec3 n = unwelded.normals[9];
+    EXPECT_NEAR(n.x, .57735f, 1e-4f);
+    EXPECT_NEAR(n.y, .57735f, 1e-4f);
+    EXPECT_NEAR(n.z, .57735f, 1e-4f);
+    EXPECT_FALSE(ReadMeshFile(OutputDir() + "/no-such.stl", unwelded, {.weldStl = false}, &error));
+    EXPECT_NE(error.find("no-such.stl"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace abinitio::test
