@@ -199,7 +199,8 @@ void TextFrame(benchmark::State &state) {
         if (strings == 1)
             GetFont(kSize).Draw(page, 10, Baseline(0), kTarget, kTarget, black, kSize);
         else
-            for (int l = 0; l < kLines; l++) RenderText(10, Baseline(l), black, kSize, "%s", lines[size_t(l)].c_str());
+            for (int l = 0; l < kLines; l++)
+                RenderText(10, Baseline(l), black, kSize, "%s", lines[size_t(l)].c_str());
     };
     for (int warmUp = 0; warmUp < 3; warmUp++) TimeFrame(bookFrame), TimeFrame(ourFrame);
     std::vector<double> bookWall, ourWall, wallRatios, bookCpu, ourCpu, cpuRatios;

@@ -77,6 +77,7 @@ std::string BaseName(const std::string &path) {
     return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
+// True for a file name ending in .stl, in any case.
 bool IsStl(const std::string &path) {
     std::string tail = path.size() >= 4 ? path.substr(path.size() - 4) : "";
     std::transform(tail.begin(), tail.end(), tail.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -90,6 +91,10 @@ public:
     // reader's message, which names it.
     bool Init() override {
         std::string error;
+        // View read the mesh before the first Init; a demo made again reads it again
+        if (settings.data.triangles.empty() &&
+            !ReadMeshFile(settings.mesh, settings.data, {.weldStl = false}, &error))
+            return Fail(error);
         big = settings.data.triangles.size() > kBigMesh;
         {
             SlowStepNotice notice("buffering " + BaseName(settings.mesh));
@@ -155,7 +160,8 @@ private:
     // "file: V vertices, T triangles, V-E+F = X": an OBJ's vertices as read, an STL's once welded.
     std::string Label() const {
         std::string text = BaseName(settings.mesh) + ": ";
-        if (!stl || euler) text += std::to_string(stl ? weldedPoints : int(mesh.points.size())) + " vertices, ";
+        if (!stl || euler)
+            text += std::to_string(stl ? weldedPoints : int(mesh.points.size())) + " vertices, ";
         text += std::to_string(mesh.triangles.size()) + " triangles, V-E+F ";
         return text + (euler ? "= " + std::to_string(*euler) : "(key E)");
     }
@@ -180,7 +186,8 @@ int View(const Args &args) {
             "WxH]\n"
             "                     [--samples N]\n"
             "  shows a mesh in a window (drag: rotate, shift-drag: move, wheel: dolly, F: faceted,\n"
-            "  C: back-face culling, E: V-E+F), or with --out renders it headless to a PNG (default 512x512).\n"
+            "  C: back-face culling, E: V-E+F), or with --out renders it headless to a PNG\n"
+            "  (default 512x512).\n"
             "  --samples N: multisampling, 0 for none; the default is 4 up to 200000 triangles and 0 above\n"
             "  (4x costs about a second per million triangles here). In a window any N > 0 gives its 4.\n"
             "  V-E+F of a mesh above 200000 triangles is found after the first frame (window) or on key E.");

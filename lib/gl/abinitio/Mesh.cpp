@@ -167,7 +167,8 @@ bool Mesh::Read(const std::string &filename, std::string *error, bool standardiz
     MeshData data;
     if (!ReadMeshFile(filename, data, {.standardize = standardize}, error)) return false;
     if (!Set(std::move(data))) return Report(filename + ": bad triangle index", error), false;
-    if (Extension(filename) == ".stl") style.faceted = true;  // an STL model's facets are its shape (sec 15.1)
+    // an STL model's facets are its shape (sec 15.1)
+    if (Extension(filename) == ".stl") style.faceted = true;
     file = filename;
     return true;
 }
