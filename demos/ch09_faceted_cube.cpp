@@ -21,9 +21,11 @@
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
 #include "kit/Cube.h"
+#include "kit/FacetedCubeScene.h"
 
 using namespace abinitio;
 using namespace abinitio::kit;
+using namespace abinitio::kit::faceted_cube_scene;  // the starting view, cube size, light
 
 namespace {
 
@@ -129,7 +131,7 @@ public:
             glUseProgram(program);
             SetUniform(program, "modelview", modelview);
             SetUniform(program, "persp", camera.persp);
-            SetUniform(program, "lightVec", vec3(.7f, .4f, -.2f));
+            SetUniform(program, "lightVec", kLightVec);
             SetUniform(program, "colorful", colorful);
             SetUniform(program, "faceColor", vec3(1, 1, 1));
             SetUniform(program, "lit", lit);
@@ -179,8 +181,8 @@ private:
     Program smooth, flat;
     VertexArray vaos[2];  // original colours; flat variant's colours
     Buffer vertexBuffers[2], indexBuffer;
-    float cubeSize = .05f, cubeStretch = cubeSize;
-    Camera camera{250, 500, vec3(15, -30, 0), vec3(0, 0, -1), 30};  // sized by Resize
+    float cubeSize = kCubeSize, cubeStretch = cubeSize;
+    Camera camera{250, 500, kCameraRotation, kCameraTranslation, kFov};  // sized by Resize
     float xOffset = 0;  // left edge of the viewport the current drag started in
 };
 

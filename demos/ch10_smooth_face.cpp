@@ -17,6 +17,7 @@
 #include "abinitio/Embedded.h"
 #include "abinitio/GLObjects.h"
 #include "abinitio/MeshBasics.h"
+#include "kit/SmoothFaceScene.h"
 
 using namespace abinitio;
 
@@ -117,8 +118,7 @@ private:
     Buffer vertices, elements;
     size_t nTriangles = 0;
     int light = 0;
-    // Head on, turned 20 degrees about y (figures 10-3, 10-7), 5 units away: the face spans +/-1.
-    Camera camera{1, 1, vec3(0, 20, 0), vec3(0, 0, -5), 30};
+    Camera camera = kit::smooth_face_scene::StartCamera();
 
     // Reads the half face, reflects it, sizes it, creases it (variant) and uploads points + normals.
     // On failure, why says what is wrong with the data.

@@ -24,8 +24,10 @@
 #include "abinitio/GLObjects.h"
 #include "abinitio/Magnifier.h"
 #include "abinitio/Widgets.h"
+#include "kit/LightsScene.h"
 
 using namespace abinitio;
+using namespace abinitio::kit::lights_scene;  // the lights' places, StartCamera
 
 namespace {
 
@@ -79,12 +81,11 @@ struct Light {
     vec3 p, color;
 };
 
-// The exercise's default light (sec 11.5), white, drawn as a red disk as in the book.
-const vec3 kLightSource(1.7f, 1.1f, 1.3f);
 const vec3 kDiskColor(1, 0, 0);
-// The bonus's coloured lights: red upper right, green upper left, blue below, all in front.
-const Light kColoredLights[] = {
-    {{1.7f, 1.1f, 1.3f}, {1, 0, 0}}, {{-1.7f, 1.1f, 1.3f}, {0, 1, 0}}, {{0, -1.8f, 1.3f}, {0, 0, 1}}};
+// The bonus's coloured lights: red, green and blue at their places.
+const Light kColoredLights[] = {{kColoredLightPlaces[0], {1, 0, 0}},
+                                {kColoredLightPlaces[1], {0, 1, 0}},
+                                {kColoredLightPlaces[2], {0, 0, 1}}};
 
 constexpr int kSlices = 48, kStacks = 24;                  // the sphere's longitudes and latitudes
 constexpr int kArrowEverySlice = 4, kArrowEveryStack = 3;  // a subset of vertices get normal arrows
@@ -246,7 +247,7 @@ private:
     Magnifier magnifier;
     // Head on, 9 units away, so the book's light at (1.7, 1.1, 1.3) is in view (at 5 it would be
     // outside a 30-degree view); the sphere spans about half the window's height.
-    Camera camera{1, 1, vec3(0, 0, 0), vec3(0, 0, -9), 30};
+    Camera camera = StartCamera();
 
     // Sec 11.3: a normal arrow (ArrowV) at every kArrowEverySlice-th vertex of every
     // kArrowEveryStack-th latitude, depth-tested so the far side's arrows are hidden.

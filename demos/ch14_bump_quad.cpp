@@ -25,6 +25,7 @@
 #include "abinitio/MeshTopology.h"
 #include "abinitio/Texture.h"
 #include "abinitio/Widgets.h"
+#include "kit/BumpQuadScene.h"
 
 using namespace abinitio;
 
@@ -88,7 +89,7 @@ const char *pixelShader = R"(
 )";
 
 constexpr int kMapSize = 256;
-const vec3 kLightStart(.55f, .45f, .8f);  // upper right, in front of the quad (which lies in z = 0)
+using namespace abinitio::kit::bump_quad_scene;  // kLightStart, StartCamera
 constexpr float kDiskSize = 12;
 constexpr float kDefaultIncline = .1f;
 
@@ -199,7 +200,7 @@ private:
     Mover mover;
     void *picked = nullptr;  // &light, &camera or nullptr
     // Head on, the quad filling about 80 per cent of the window's height.
-    Camera camera{1, 1, vec3(0, 0, 0), vec3(0, 0, -4.6f), 30};
+    Camera camera = StartCamera();
 
     // The normal map of the height field at depth incline d (sec 14.1), mipmapped.
     void SetIncline(float d) {

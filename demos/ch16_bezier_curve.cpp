@@ -18,6 +18,7 @@
 #include "abinitio/Demo.h"
 #include "abinitio/Draw.h"
 #include "abinitio/Widgets.h"
+#include "kit/BezierCurveScene.h"
 
 using namespace abinitio;
 
@@ -27,14 +28,7 @@ const vec3 background(.95f, .95f, .93f), polygonColor(.45f, .45f, .45f), pointCo
     curveColor(.05f, .35f, .85f), dotColor(.1f, .1f, .1f), tangentColor(1, .55f, 0), normalColor(0, .65f, 0),
     binormalColor(.6f, 0, .8f), curvatureColor(0, .75f, .75f);
 
-// One curve (default and frenet variants): a 3-D S-less arch, leaning in depth.
-const Bezier single(vec3(-1.2f, -.6f, 0), vec3(-.6f, .9f, .3f), vec3(.7f, .8f, -.3f), vec3(1.1f, -.5f, 0));
-// Two curves (c2 variant): the second's first two inner points follow from JoinC2 at Init.
-const Bezier firstOfTwo(vec3(-1.3f, -.3f, 0), vec3(-1, .6f, 0), vec3(-.4f, .45f, 0), vec3(0, 0, 0));
-const vec3 lastOfTwo(1.3f, .2f, 0);
-
-// Where the moving dot is, 0..1, at time seconds: back and forth, 2 s each way, easing at the ends.
-float DotParameter(double time) { return float(.5 - .5 * std::cos(3.14159265358979 * time / 2)); }
+using namespace abinitio::kit::bezier_curve_scene;  // the curves, DotParameter, the camera's distance
 
 // A line drawn as dashes of `dashes` pieces (every other one drawn).
 void DashedLine(vec3 a, vec3 b, int dashes, vec3 color) {
@@ -108,7 +102,7 @@ public:
     }
 
 private:
-    Camera camera{1, 1, vec3(0, 0, 0), vec3(0, 0, -6), 30};
+    Camera camera{1, 1, vec3(0, 0, 0), kCameraTranslation, 30};
     Mover mover;
     Bezier curves[2];
     int picked = -1;  // 0..6: curves[0].p[0..3], then curves[1].p[1..3] (JoinC2's numbering)
@@ -133,13 +127,13 @@ private:
         picked = -1;
         // frenet: turned, so the binormal (out of the curve's rough plane) reads in depth
         vec3 rotation = VariantIs("frenet") ? vec3(-20, 30, 0) : vec3(0, 0, 0);
-        camera = Camera(std::max(1, Width()), std::max(1, Height()), rotation, vec3(0, 0, -6), 30);
+        camera = Camera(std::max(1, Width()), std::max(1, Height()), rotation, kCameraTranslation, 30);
         if (NumCurves() == 1) {
-            curves[0] = single;
+            curves[0] = kSingle;
             return;
         }
-        curves[0] = firstOfTwo;
-        curves[1] = Bezier(firstOfTwo.p[3], vec3(0, 0, 0), vec3(0, 0, 0), lastOfTwo);
+        curves[0] = kFirstOfTwo;
+        curves[1] = Bezier(kFirstOfTwo.p[3], vec3(0, 0, 0), vec3(0, 0, 0), kLastOfTwo);
         JoinC2(curves[0], curves[1], 2);  // sets curves[1].p[1] and p[2] from the first curve
     }
     // Frenet frame arrows, the curvature vector and the osculating circle at curve(t).

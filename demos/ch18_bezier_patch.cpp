@@ -23,9 +23,11 @@
 #include "abinitio/Texture.h"  // FindAsset
 #include "abinitio/Widgets.h"
 #include "kit/PatchRenderer.h"
+#include "kit/PatchViews.h"
 
 using namespace abinitio;
 using namespace abinitio::kit;
+using namespace abinitio::kit::patch_views;  // kPatch/kTeapot rotation and translation
 
 namespace {
 
@@ -155,8 +157,8 @@ private:
         patch = DefaultPatch();
         bool pot = VariantIs("teapot");
         res = pot ? 8 : 16;
-        camera = Camera(std::max(1, Width()), std::max(1, Height()), pot ? vec3(20, -30, 0) : vec3(-55, 0, 0),
-                        pot ? vec3(0, 0, -6) : vec3(0, -.3f, -4.5f), 30);
+        camera = Camera(std::max(1, Width()), std::max(1, Height()), pot ? kTeapotRotation : kPatchRotation,
+                        pot ? kTeapotTranslation : kPatchTranslation, 30);
         SetVertices();
     }
     // Refills the GPU buffer from the patch (or its sub-patches, or the teapot); reports how far the

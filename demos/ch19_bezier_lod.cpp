@@ -22,9 +22,11 @@
 #include "abinitio/Demo.h"
 #include "abinitio/Magnifier.h"
 #include "kit/GpuBezier.h"
+#include "kit/PatchViews.h"
 
 using namespace abinitio;
 using namespace abinitio::kit;
+using namespace abinitio::kit::patch_views;  // kPatch/kTeapot rotation and translation
 
 namespace {
 const vec3 background(.95f, .95f, .93f), teapotColor(.85f, .6f, .25f), patchColor(.25f, .45f, .95f),
@@ -103,7 +105,7 @@ public:
     }
 
 private:
-    Camera camera{1, 1, vec3(20, -30, 0), vec3(0, 0, -6), 30};
+    Camera camera{1, 1, kTeapotRotation, kTeapotTranslation, 30};
     std::vector<BezierPatch> patches;
     BezierPatch patch;  // the subquads variant's
     GpuBezier lod, fixed;
@@ -150,9 +152,9 @@ private:
         subQuads = 3;
         int w = std::max(1, Width()), h = std::max(1, Height());
         if (v == "subquads")
-            camera = Camera(w, h, vec3(-55, 0, 0), vec3(0, -.3f, -4.5f), 30);
+            camera = Camera(w, h, kPatchRotation, kPatchTranslation, 30);
         else
-            camera = Camera(w, h, vec3(20, -30, 0), vec3(0, 0, v == "far" ? -15.f : -6.f), 30);
+            camera = Camera(w, h, kTeapotRotation, v == "far" ? vec3(0, 0, -15) : kTeapotTranslation, 30);
         PlaceMagnifier();
     }
 };

@@ -16,9 +16,11 @@
 #include "abinitio/Camera.h"
 #include "abinitio/Demo.h"
 #include "kit/GpuBezier.h"
+#include "kit/PatchViews.h"
 
 using namespace abinitio;
 using namespace abinitio::kit;
+using namespace abinitio::kit::patch_views;  // kPatch/kTeapot rotation and translation
 
 namespace {
 const vec3 background(.95f, .95f, .93f), teapotColor(.85f, .6f, .25f), wireColor(.35f, .2f, .05f);
@@ -89,7 +91,7 @@ public:
     }
 
 private:
-    Camera camera{1, 1, vec3(20, -30, 0), vec3(0, 0, -6), 30};
+    Camera camera{1, 1, kTeapotRotation, kTeapotTranslation, 30};
     std::vector<BezierPatch> patches;
     GpuBezier gpu;
     int level = 16;

@@ -16,9 +16,11 @@
 #include "abinitio/Draw.h"
 #include "abinitio/Widgets.h"
 #include "kit/GpuBezier.h"
+#include "kit/PatchViews.h"
 
 using namespace abinitio;
 using namespace abinitio::kit;
+using namespace abinitio::kit::patch_views;  // kPatch/kTeapot rotation and translation
 
 namespace {
 const vec3 background(.95f, .95f, .93f), meshColor(.45f, .45f, .45f), pointColor(.85f, .1f, .1f),
@@ -99,7 +101,7 @@ public:
     }
 
 private:
-    Camera camera{1, 1, vec3(-55, 0, 0), vec3(0, -.3f, -4.5f), 30};
+    Camera camera{1, 1, kPatchRotation, kPatchTranslation, 30};
     Mover mover;
     BezierPatch patch;
     GpuBezier gpu;
@@ -121,8 +123,7 @@ private:
         mover.Unset();
         patch = DefaultGpuPatch();
         level = 16;
-        camera =
-            Camera(std::max(1, Width()), std::max(1, Height()), vec3(-55, 0, 0), vec3(0, -.3f, -4.5f), 30);
+        camera = Camera(std::max(1, Width()), std::max(1, Height()), kPatchRotation, kPatchTranslation, 30);
     }
 };
 

@@ -18,9 +18,11 @@
 #include "abinitio/Text.h"
 #include "abinitio/Texture.h"
 #include "kit/ArcballArc.h"
+#include "kit/ArcballScene.h"
 
 using namespace abinitio;
 using namespace abinitio::kit;
+using namespace abinitio::kit::arcball_scene;  // view, start, axis length, ball size
 
 namespace {
 
@@ -28,8 +30,6 @@ const char *meshFile = "meshes/spot/spot_triangulated.obj";
 const vec3 background(.18f, .2f, .24f);
 const vec3 cowColor(.8f, .72f, .55f);      // tan: far from the pure axis colours
 const vec3 circleColor(.85f, .85f, .85f);  // the arcball's outline
-constexpr float kAxisLength = 1.25f;       // object units: the tips stand clear of the cow
-constexpr float kBallFraction = .4f;       // ball radius as a fraction of min(width, height)
 
 class ArcballRotation : public Demo {
 public:
@@ -75,10 +75,10 @@ public:
 private:
     Mesh cow;
     Arcball arcball;
-    mat4 view = Translate(0, 0, -5.5f), persp;
+    mat4 view = kView, persp;
 
     // The starting orientation: a three-quarter view of the cow from slightly above.
-    void Reset() { cow.toWorld = RotateX(15) * RotateY(145); }
+    void Reset() { cow.toWorld = kStart; }
 
     // The cow's x, y and z axes as lines with a pure-coloured dot at each tip.
     void DrawAxes() {

@@ -21,6 +21,7 @@
 #include "abinitio/Texture.h"
 #include "abinitio/Widgets.h"
 #include "kit/ArcballArc.h"
+#include "kit/ArcballMeshesScene.h"
 #include "kit/Shapes.h"
 
 using namespace abinitio;
@@ -30,15 +31,13 @@ namespace {
 
 const char *meshFile = "meshes/spot/spot_triangulated.obj";
 const vec3 background(.18f, .2f, .24f);
-constexpr int kCount = 3;
+using namespace abinitio::kit::arcball_meshes_scene;  // view, starts, ball radius
 const char *names[kCount] = {"cow", "box", "ball"};
 const vec3 colors[kCount] = {{.8f, .72f, .55f}, {.55f, .75f, .55f}, {.6f, .6f, .85f}};
 const vec3 dotColors[kCount] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};  // pure: the centre dots
-const vec3 starts[kCount] = {{-1.1f, 0, 0}, {0, 0, 0}, {1.1f, 0, 0}};
-constexpr float kScale = .45f;      // each mesh fits in +/-1 and is drawn at this scale
-constexpr float kBallWorld = .55f;  // world radius of each mesh's arcball circle
-constexpr float kDotSize = 12;      // pixels
-constexpr float kDotPick = 9;       // pixels from the centre that grab the Mover
+constexpr float kScale = .45f;  // each mesh fits in +/-1 and is drawn at this scale
+constexpr float kDotSize = 12;  // pixels
+constexpr float kDotPick = 9;   // pixels from the centre that grab the Mover
 
 class ArcballMeshes : public Demo {
 public:
@@ -130,13 +129,13 @@ private:
     Mover mover;
     Arcball arcball;
     int selected = -1;
-    mat4 view = Translate(0, 0, -6), persp;
+    mat4 view = kView, persp;
 
     // Each mesh at its start, a little turned so it looks solid.
     void Reset() {
         for (int i = 0; i < kCount; i++)
             meshes[i].toWorld =
-                Translate(starts[i]) * RotateX(20) * RotateY(i == 0 ? 145.f : 30.f) * Scale(kScale);
+                Translate(kStarts[i]) * RotateX(20) * RotateY(i == 0 ? 145.f : 30.f) * Scale(kScale);
         selected = -1;
         mover.Unset();
     }

@@ -13,6 +13,7 @@
 #include "abinitio/Draw.h"
 #include "abinitio/Mesh.h"
 #include "abinitio/Text.h"
+#include "kit/ArticulationLamp.h"
 #include "kit/Shapes.h"
 
 using namespace abinitio;
@@ -21,9 +22,7 @@ using namespace abinitio::kit;
 namespace {
 
 const vec3 background(.2f, .22f, .26f);
-// Lengths of the parts along their own y axes: each child's joint sits at its parent's far end.
-constexpr float kBaseHeight = .2f, kLower = 1.2f, kUpper = 1.f, kShade = .45f;
-const vec3 kStartAngles(30, -70, -40);  // shoulder, elbow, wrist (degrees about z)
+using namespace abinitio::kit::lamp;  // the lamp's lengths, start angles, base and view
 
 class Articulation : public Demo {
 public:
@@ -86,7 +85,7 @@ private:
     Mesh parts[4];  // base, lower arm, upper arm, shade; parts[i] is the parent of parts[i + 1]
     vec3 angles;
     float baseTurn = 0;
-    mat4 view = Translate(0, -.1f, -7.5f) * RotateX(15) * RotateY(-30), persp;
+    mat4 view = kView, persp;
 
     void Reset() {
         angles = kStartAngles;
@@ -97,7 +96,7 @@ private:
         parts[1].wrtParent = Translate(0, kBaseHeight, 0) * RotateZ(a.x);
         parts[2].wrtParent = Translate(0, kLower, 0) * RotateZ(a.y);
         parts[3].wrtParent = Translate(0, kUpper, 0) * RotateZ(a.z);
-        parts[0].SetToWorld(Translate(0, -1, 0) * RotateY(turn));
+        parts[0].SetToWorld(kBasePlace * RotateY(turn));
     }
     // A point of part i, in world space.
     vec3 Joint(int i, vec3 p) const { return Vec3(parts[i].toWorld * vec4(p, 1)); }

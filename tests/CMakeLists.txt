@@ -1,5 +1,6 @@
 # Three layers (magnum-style, named apart): cpu_tests need no GL; gl_tests render headless through
-# EGL (pixel probes, golden images, the registry walk, events); the window smoke test uses Xvfb.
+# EGL (pixel probes, golden images, the registry walk, events); the window tests (label window) open a
+# GLFW window on Xvfb.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -15,15 +16,28 @@ if(tinyobjloader_FOUND)
 endif()
 gtest_discover_tests(cpu_tests TEST_PREFIX "cpu." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
 
-file(GLOB GL_TEST_SOURCES CONFIGURE_DEPENDS gl/*.cpp)
+# gl_tests: one file per demo (gl/demos/chNN_name_test.cpp), the GL library's tests (gl/lib/), the
+# probe helpers they share (gl/probes/) and the harness (gl/Harness.*, gl/main.cpp).
+file(GLOB GL_TEST_SOURCES CONFIGURE_DEPENDS gl/*.cpp gl/demos/*.cpp gl/lib/*.cpp)
 add_executable(gl_tests ${GL_TEST_SOURCES})
 target_link_libraries(gl_tests PRIVATE abinitio_demos abinitio_app GTest::gtest)
-target_include_directories(gl_tests PRIVATE common)
+target_include_directories(gl_tests PRIVATE common gl)
 target_compile_definitions(gl_tests PRIVATE ABINITIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            ABINITIO_TOOL="$<TARGET_FILE:abinitio>")
 add_dependencies(gl_tests abinitio)
 gtest_discover_tests(gl_tests TEST_PREFIX "gl." DISCOVERY_TIMEOUT 120
                      PROPERTIES LABELS gl ENVIRONMENT "ABINITIO_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output")
+
+# window_tests: the tool's real GLFW window on the test's own Xvfb (label window).
+file(GLOB WINDOW_TEST_SOURCES CONFIGURE_DEPENDS gl/window/*.cpp)
+add_executable(window_tests ${WINDOW_TEST_SOURCES} gl/Harness.cpp gl/main.cpp)
+target_link_libraries(window_tests PRIVATE abinitio_demos abinitio_app GTest::gtest)
+target_include_directories(window_tests PRIVATE common gl)
+target_compile_definitions(window_tests PRIVATE ABINITIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           ABINITIO_TOOL="$<TARGET_FILE:abinitio>")
+add_dependencies(window_tests abinitio)
+gtest_discover_tests(window_tests TEST_PREFIX "window." DISCOVERY_TIMEOUT 120
+                     PROPERTIES LABELS window ENVIRONMENT "ABINITIO_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output")
 
 # The book's printed library calls, one file per chapter, compiled as printed (tests/book/).
 file(GLOB BOOK_TEST_SOURCES CONFIGURE_DEPENDS book/*.cpp)
@@ -45,4 +59,4 @@ target_compile_definitions(book_programs_tests PRIVATE
                            ABINITIO_NOTHING_DRAWN="$<TARGET_FILE:book_nothing_drawn>"
                            ABINITIO_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 add_dependencies(book_programs_tests book_nothing_drawn ${BOOK_PROGRAM_TARGETS})
-gtest_discover_tests(book_programs_tests TEST_PREFIX "book." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS book)
+gtest_discover_tests(book_programs_tests TEST_PREFIX "book." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "book;window")

@@ -663,10 +663,9 @@ TEST(MeshIO, TangentsOfPlanarGrid) {
 
 // ---------------------------------------------------------------- shared files
 
-// Every file under bad/ (any type) read by both readers: no crash, and each failure names the file.
-// The clearly malformed ones must fail, the merely unusual ones must succeed.
+// Every file under tests/data/bad/ and the shared bad/ (any type) read by both readers: no crash, and each
+// failure names the file. The clearly malformed ones must fail, the merely unusual ones must succeed.
 TEST(MeshIO, BadFilesNeverCrash) {
-    REQUIRE_SHARED(assets);
     const std::map<std::string, bool> objExpected = {
         {"assimp/invalid/empty.obj", false},
         {"assimp/invalid/malformed.obj", false},   // index 12 of 8
@@ -699,36 +698,46 @@ TEST(MeshIO, BadFilesNeverCrash) {
         {"assimp/invalid/empty.obj", false},
         {"skimage/truncated.jpg", false},
     };
-    std::string bad = assets + "/bad";
-    int files = 0, checked = 0;
-    for (auto &entry : fs::recursive_directory_iterator(bad)) {
-        if (!entry.is_regular_file()) continue;
-        files++;
-        std::string file = entry.path().string(), rel = fs::relative(entry.path(), bad).string();
-        for (bool obj : {true, false}) {
-            std::string error;
-            bool ok;
-            if (obj) {
-                MeshData mesh;
-                ObjInfo info;
-                ok = ReadAsciiObj(file, mesh, &error, &info);
-            } else {
-                std::vector<vec3> points, normals;
-                ok = ReadSTL(file, points, normals, &error);
-            }
-            if (!ok) {
-                EXPECT_EQ(error.rfind(file + ":", 0), 0u) << rel << ": " << error;
-            }
-            auto &expected = obj ? objExpected : stlExpected;
-            auto it = expected.find(rel);
-            if (it != expected.end()) {
-                checked++;
-                EXPECT_EQ(ok, it->second) << (obj ? "OBJ " : "STL ") << rel << ": " << error;
+    // The repository's copies (each expected file among them), and the whole shared folder, with its
+    // larger files, when it lies beside the checkout.
+    std::vector<std::string> folders{std::string(ABINITIO_SOURCE_DIR) + "/tests/data/bad"};
+    if (!SharedAssets().empty()) folders.push_back(SharedAssets() + "/bad");
+    for (const std::string &bad : folders) {
+        int files = 0, checked = 0;
+        for (auto &entry : fs::recursive_directory_iterator(bad)) {
+            if (!entry.is_regular_file() || entry.path().parent_path().filename() == "licenses") continue;
+            files++;
+            std::string file = entry.path().string(), rel = fs::relative(entry.path(), bad).string();
+            for (bool obj : {true, false}) {
+                std::string error;
+                bool ok;
+                if (obj) {
+                    MeshData mesh;
+                    ObjInfo info;
+                    ok = ReadAsciiObj(file, mesh, &error, &info);
+                } else {
+                    std::vector<vec3> points, normals;
+                    ok = ReadSTL(file, points, normals, &error);
+                }
+                if (!ok) {
+                    EXPECT_EQ(error.rfind(file + ":", 0), 0u) << rel << ": " << error;
+                }
+                auto &expected = obj ? objExpected : stlExpected;
+                auto it = expected.find(rel);
+                if (it != expected.end()) {
+                    checked++;
+                    EXPECT_EQ(ok, it->second) << (obj ? "OBJ " : "STL ") << rel << ": " << error;
+                }
             }
         }
+        // Every expected file present was checked; the repository has all but blender_pbr.obj (351 KiB).
+        int present = 0;
+        for (const auto *expected : {&objExpected, &stlExpected})
+            for (const auto &entry : *expected) present += fs::exists(bad + "/" + entry.first);
+        EXPECT_EQ(checked, present) << bad;
+        EXPECT_EQ(present, int(objExpected.size() + stlExpected.size()) - (bad == folders[0] ? 1 : 0)) << bad;
+        EXPECT_GT(files, 30) << bad;
     }
-    EXPECT_GT(files, 50);
-    EXPECT_EQ(checked, int(objExpected.size() + stlExpected.size()));
 }
 
 // The real meshes read, with the triangle counts the files' faces give after fan splitting.

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "abinitio/GLObjects.h"
+
 namespace abinitio::test {
 
 std::set<std::string> &ProbedDemos() {
@@ -12,22 +14,56 @@ std::set<std::string> &ProbedDemos() {
     return ids;
 }
 
-Image Render(const std::string &id, const std::string &variant, int width, int height, double time,
-             const std::string &events) {
+Shown RenderWithStatus(const std::string &id, const std::string &variant, int width, int height, double time,
+                       const std::string &events, int samples) {
     RenderRequest r;
-    r.id = id, r.variant = variant, r.width = width, r.height = height, r.time = time;
+    r.id = id, r.variant = variant, r.width = width, r.height = height, r.time = time, r.samples = samples;
     std::string error;
     if (!events.empty() && !ParseEvents(events, r.events, &error)) {
         ADD_FAILURE() << "bad events script: " << error;
-        return Image();
+        return {};
     }
     RenderResult result;
     if (!RenderDemo(r, result, &error)) {
         ADD_FAILURE() << "cannot render " << id << ":" << variant << ": " << error;
-        return Image();
+        return {};
     }
     EXPECT_EQ(result.glErrors, 0) << id << ":" << variant << " raised GL errors";
-    return result.image;
+    return {result.image, result.status};
+}
+
+Image Render(const std::string &id, const std::string &variant, int width, int height, double time,
+             const std::string &events) {
+    return RenderWithStatus(id, variant, width, height, time, events).image;
+}
+
+testing::AssertionResult CleanCoreContext() {
+    std::string error;
+    if (!MakeHeadlessContextCurrent(Profile::Core, &error)) return testing::AssertionFailure() << error;
+    EnableDebugOutput();
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    ResetGLErrorCount();
+    return testing::AssertionSuccess();
+}
+
+Image DrawFullWindow(GLuint program, int width, int height) {
+    std::string error;
+    OffscreenTarget target;
+    if (!target.Create(width, height, 0, &error)) {
+        ADD_FAILURE() << error;
+        return Image();
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, target.DrawFramebuffer());
+    glViewport(0, 0, width, height);
+    VertexArray vao;
+    vao.Create();
+    glUseProgram(program);
+    glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+    glFinish();
+    Image image = target.Read();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return image;
 }
 
 bool ProfileAvailable(Profile profile, std::string *why) {
@@ -52,14 +88,14 @@ bool Near(Rgb p, int r, int g, int b, int tolerance) {
     return std::abs(p.r - r) <= tolerance && std::abs(p.g - g) <= tolerance && std::abs(p.b - b) <= tolerance;
 }
 
-std::string DragScript(vec2 a, vec2 b, const std::string &mods, bool release) {
-    auto event = [&](double time, const char *what, vec2 p) {
-        return std::to_string(time) + " " + what + " " + std::to_string(p.x) + " " + std::to_string(p.y) +
-               " " + mods + "; ";
+std::string DragScript(vec2 a, vec2 b, const std::string &mods, bool release, DragTiming timing) {
+    auto event = [&](int i, const char *what, vec2 p) {
+        return std::to_string(timing.start + timing.step * i) + " " + what + " " + std::to_string(p.x) + " " +
+               std::to_string(p.y) + " " + mods + "; ";
     };
-    std::string s = event(.05, "down", a);
-    for (int i = 1; i <= 4; i++) s += event(.05 + .05 * i, "move", lerp(a, b, i / 4.f));
-    return release ? s + event(.3, "up", b) : s;
+    std::string s = event(0, "down", a);
+    for (int i = 1; i <= timing.moves; i++) s += event(i, "move", lerp(a, b, float(i) / timing.moves));
+    return release ? s + event(timing.moves + 1, "up", b) : s;
 }
 
 double MeanDifference(const Image &a, const Image &b) {

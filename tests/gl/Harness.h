@@ -17,9 +17,25 @@ struct ProbeRegistrar {
     explicit ProbeRegistrar(const char *id) { ProbedDemos().insert(id); }
 };
 
-// Renders a demo; fails the test (and returns an empty image) on an error or any GL error.
+// A demo's picture and the Status() line it shows after the last frame.
+struct Shown {
+    Image image;
+    std::string status;
+};
+// Renders a demo (samples: the MSAA samples, 0 for none) and reads its status; fails the test (and
+// returns an empty image) on an error or any GL error.
+Shown RenderWithStatus(const std::string &id, const std::string &variant = "", int width = 256,
+                       int height = 256, double time = 0, const std::string &events = "", int samples = 4);
+// Renders a demo's picture, as RenderWithStatus does.
 Image Render(const std::string &id, const std::string &variant = "", int width = 256, int height = 256,
              double time = 0, const std::string &events = "");
+
+// Makes the headless core context current with debug output on, the GL error queue drained and the
+// error count zeroed, so that a test can end by checking GLErrorCount() == 0.
+testing::AssertionResult CleanCoreContext();
+// Draws program (its vertex shader makes a full-window quad from gl_VertexID, 4 vertices as a fan)
+// into a width x height single-sampled target and reads the picture back.
+Image DrawFullWindow(GLuint program, int width, int height);
 
 // True if a headless context of this profile can be made here; otherwise *why says what is missing.
 bool ProfileAvailable(Profile profile, std::string *why);
@@ -33,9 +49,16 @@ Rgb Pixel(const Image &image, int x, int y);
 int Distance(Rgb a, Rgb b);
 // True when every channel is within tolerance of (r, g, b).
 bool Near(Rgb p, int r, int g, int b, int tolerance = 8);
-// An events script dragging from pixel a to pixel b: down at 0.05 s, four moves 0.05 s apart, up at
-// 0.3 s (unless release is false); mods (e.g. "shift", "right") go on every event.
-std::string DragScript(vec2 a, vec2 b, const std::string &mods = "", bool release = true);
+// When a scripted drag presses, how many moves it makes on the way and how far apart in time.
+struct DragTiming {
+    double start = .05, step = .05;
+    int moves = 4;
+};
+// An events script dragging from pixel a to pixel b: down at timing.start, timing.moves moves evenly
+// along the way timing.step apart, up a step after the last (unless release is false); mods (e.g.
+// "shift", "right") go on every event. By default: down at 0.05 s, four moves, up at 0.3 s.
+std::string DragScript(vec2 a, vec2 b, const std::string &mods = "", bool release = true,
+                       DragTiming timing = {});
 // Mean absolute channel difference between two same-size images (0..255).
 double MeanDifference(const Image &a, const Image &b);
 // Where test output (diff images, failed renders) goes: $ABINITIO_TEST_OUTPUT or ./test-output.

@@ -206,6 +206,7 @@ bool RenderDemo(const RenderRequest &request, RenderResult &result, std::string 
             runner.Display(request.time);
             glFinish();
             result.image = target.Read();
+            result.status = runner.demo()->Status();
         }
     }
     PrintGLErrors("after render");

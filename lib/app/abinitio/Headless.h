@@ -47,9 +47,11 @@ struct RenderRequest {
     const DemoInfo *info = nullptr;  // a demo outside the registry (e.g. the mesh viewer); id is then ignored
 };
 
-// The rendered picture and the number of GL errors raised while making it.
+// The rendered picture, the demo's Status() line after the last frame, and the number of GL errors
+// raised while making them.
 struct RenderResult {
     Image image;
+    std::string status;
     int glErrors = 0;
 };
 
