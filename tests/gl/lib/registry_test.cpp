@@ -124,29 +124,53 @@ std::vector<DemoCase> VariantCases() {
 
 class EveryVariant : public testing::TestWithParam<DemoCase> {};
 
-// Variants that draw their demo's default picture on purpose, and why.
-const std::map<std::string, std::string> kSameAsDefault = {
+// Variants whose start picture is their default's on purpose: the same picture by design (no
+// events), or a difference that shows only after the events. Each with the reason.
+struct SameAtStart {
+    std::string events, why;
+};
+const std::map<std::string, SameAtStart> kSameAtStart = {
     {"letter:interleaved",
-     "the same letter from one interleaved vertex buffer (sec 4.5): it must look the same"},
+     {"", "the same letter from one interleaved vertex buffer (sec 4.5): it must look the same"}},
+    {"textured-face:one-sided",
+     {"0.1 key B", "the front is textured either way; B turns the face to its plain back"}},
+    {"tri-geo:bipyramid",
+     {"0.1 down 128 128; 0.2 move 128 228; 0.3 up 128 228",
+      "from the start view the lower apex's faces are hidden behind (only the count in the corner "
+      "differs); a drag turns them into view"}},
 };
 
-// Every variant shows something its demo's default does not: the mean channel difference at 256x256 is
-// above a small threshold at time 0 or, for a picture that changes with time, at 1 s.
+// Mean channel difference between a variant's picture and its demo's default at 256x256, the larger
+// of time 0 and 1 s (for a picture that changes with time), after the events.
+double DifferenceFromDefault(const DemoCase &c, const std::string &events = "") {
+    double difference = 0;
+    for (double time : {0.0, 1.0}) {
+        Image variant = Render(c.id, c.variant, 256, 256, time, events),
+              plain = Render(c.id, "", 256, 256, time, events);
+        if (variant.Empty() || plain.Empty()) return 0;
+        difference = std::max(difference, MeanDifference(variant, plain));
+    }
+    return difference;
+}
+
+// Every variant shows something its demo's default does not: the mean channel difference is above a
+// small threshold, at the start or, for the few listed in kSameAtStart, after the events given there.
 TEST_P(EveryVariant, DiffersFromItsDemosDefault) {
     const DemoCase &c = GetParam();
     SKIP_UNLESS_DEMO_CAN_RUN(c.id);
+    constexpr double kThreshold = .05;
     std::string name = c.id + ":" + c.variant;
-    double difference = 0;
-    for (double time : {0.0, 1.0}) {
-        Image variant = Render(c.id, c.variant, 256, 256, time), plain = Render(c.id, "", 256, 256, time);
-        ASSERT_FALSE(variant.Empty() || plain.Empty());
-        difference = std::max(difference, MeanDifference(variant, plain));
+    auto same = kSameAtStart.find(name);
+    if (same == kSameAtStart.end()) {
+        EXPECT_GT(DifferenceFromDefault(c), kThreshold) << name << " looks like its demo's default";
+        return;
     }
-    auto same = kSameAsDefault.find(name);
-    if (same != kSameAsDefault.end())
-        EXPECT_LT(difference, .05) << name << ": " << same->second;
-    else
-        EXPECT_GT(difference, .05) << name << " looks like its demo's default";
+    EXPECT_LT(DifferenceFromDefault(c), kThreshold)
+        << name << " differs at the start now: " << same->second.why;
+    if (!same->second.events.empty()) {
+        EXPECT_GT(DifferenceFromDefault(c, same->second.events), kThreshold)
+            << name << " looks like its default even after '" << same->second.events << "'";
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, EveryVariant, testing::ValuesIn(VariantCases()), CaseName);
