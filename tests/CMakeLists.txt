@@ -59,4 +59,9 @@ target_compile_definitions(book_programs_tests PRIVATE
                            ABINITIO_NOTHING_DRAWN="$<TARGET_FILE:book_nothing_drawn>"
                            ABINITIO_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 add_dependencies(book_programs_tests book_nothing_drawn ${BOOK_PROGRAM_TARGETS})
-gtest_discover_tests(book_programs_tests TEST_PREFIX "book." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "book;window")
+gtest_discover_tests(book_programs_tests TEST_PREFIX "book." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS book)
+# They open windows too, so they also carry the label window (set once ctest has discovered them:
+# gtest_discover_tests passes a single label only).
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/book_programs_labels.cmake
+     "set_tests_properties(\${book_programs_tests_TESTS} PROPERTIES LABELS \"book;window\")\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/book_programs_labels.cmake)
