@@ -18,6 +18,7 @@
 #include "abinitio/Quaternion.h"
 #include "abinitio/Text.h"
 #include "abinitio/Texture.h"
+#include "kit/KeyframesKeys.h"
 
 using namespace abinitio;
 
@@ -25,17 +26,7 @@ namespace {
 
 const char *meshFile = "meshes/spot/spot_triangulated.obj";
 const vec3 background(.18f, .2f, .24f);
-constexpr int kKeys = 4;
-const vec3 kNose(0, 0, 1.3f);  // object point marked green
-
-// The keys, one per second: positions around a loop, scales, orientations (axis, degrees).
-Frame KeyFrame(int i) {
-    const vec3 positions[kKeys] = {{-1.3f, -.6f, 0}, {-.4f, .8f, -.5f}, {1.3f, .4f, 0}, {.5f, -.8f, .6f}};
-    const float scales[kKeys] = {.45f, .6f, .4f, .55f};
-    const vec3 axes[kKeys] = {{0, 1, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}};
-    const float degrees[kKeys] = {-30, 120, 200, 60};
-    return Frame(positions[i], scales[i], Quaternion(axes[i], Radians(degrees[i])));
-}
+using namespace abinitio::kit::keyframes_keys;  // kKeys, kNose, kView, KeyFrame
 
 // Catmull-Rom point between p1 and p2 at u, with neighbours p0 and p3.
 vec3 CatmullRom(vec3 p0, vec3 p1, vec3 p2, vec3 p3, float u) {
@@ -89,7 +80,7 @@ public:
 
 private:
     Mesh cow;
-    mat4 view = Translate(0, 0, -7) * RotateX(15), persp;
+    mat4 view = kView, persp;
     float t = 0;
     bool paused = false;
 

@@ -8,6 +8,7 @@
 #include "Harness.h"
 #include "abinitio/Camera.h"
 #include "abinitio/Quaternion.h"
+#include "kit/KeyframesKeys.h"
 #include "probes/Geometry.h"
 #include "probes/Pixels.h"
 
@@ -20,29 +21,23 @@ constexpr int kSize = 400;
 // Where the demo's perspective and the view put a point.
 vec2 Screen(vec3 p, const mat4 &view) { return ViewPixel(p, view, kSize); }
 
-const mat4 kKeyView = Translate(0, 0, -7) * RotateX(15);
-Frame Key(int i) {
-    const vec3 positions[4] = {{-1.3f, -.6f, 0}, {-.4f, .8f, -.5f}, {1.3f, .4f, 0}, {.5f, -.8f, .6f}};
-    const float scales[4] = {.45f, .6f, .4f, .55f};
-    const vec3 axes[4] = {{0, 1, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}};
-    const float degrees[4] = {-30, 120, 200, 60};
-    return Frame(positions[i], scales[i], Quaternion(axes[i], Radians(degrees[i])));
-}
+using namespace abinitio::kit::keyframes_keys;
+
+// The image shows frame f: the cow's origin (red dot) and nose (green dot) where f puts them.
 void ExpectFrame(const Image &image, const Frame &f) {
-    ExpectBlobAt(FindBlob(image, IsRed), Screen(f.position, kKeyView), "origin");
-    ExpectBlobAt(FindBlob(image, IsGreen), Screen(Vec3(f.GetMatrix() * vec4(0, 0, 1.3f, 1)), kKeyView),
-                 "z axis");
+    ExpectBlobAt(FindBlob(image, IsRed), Screen(f.position, kView), "origin");
+    ExpectBlobAt(FindBlob(image, IsGreen), Screen(Vec3(f.GetMatrix() * vec4(kNose, 1)), kView), "z axis");
 }
 
 PROBE_TEST("keyframes", KeyframesAtKeyAndBetween) {
     for (int i : {1, 2}) {
         Image image = Render("keyframes", "", kSize, kSize, i);
         ASSERT_FALSE(image.Empty());
-        ExpectFrame(image, Key(i));
+        ExpectFrame(image, KeyFrame(i));
     }
     Image between = Render("keyframes", "", kSize, kSize, 1.5);
     ASSERT_FALSE(between.Empty());
-    Frame mid = Interpolate(Key(1), Key(2), .5f);
+    Frame mid = Interpolate(KeyFrame(1), KeyFrame(2), .5f);
     // Slerp, not a blend of matrices: the midpoint orientation is a unit rotation between the keys.
     EXPECT_NEAR(mid.orientation.Length(), 1, 1e-4);
     ExpectFrame(between, mid);
@@ -51,15 +46,15 @@ PROBE_TEST("keyframes", KeyframesAtKeyAndBetween) {
 PROBE_TEST("keyframes", KeyframesSplinePosition) {
     Image image = Render("keyframes", "spline", kSize, kSize, 1.5);
     ASSERT_FALSE(image.Empty());
-    vec3 p0 = Key(0).position, p1 = Key(1).position, p2 = Key(2).position, p3 = Key(3).position;
+    vec3 p0 = KeyFrame(0).position, p1 = KeyFrame(1).position, p2 = KeyFrame(2).position, p3 = KeyFrame(3).position;
     // Catmull-Rom at u = 1/2: (-p0 + 9 p1 + 9 p2 - p3) / 16.
-    Frame f = Interpolate(Key(1), Key(2), .5f);
+    Frame f = Interpolate(KeyFrame(1), KeyFrame(2), .5f);
     vec3 linear = f.position;
     f.position = (9 * (p1 + p2) - p0 - p3) / 16;
-    ASSERT_GT(length(Screen(f.position, kKeyView) - Screen(linear, kKeyView)), 3);
+    ASSERT_GT(length(Screen(f.position, kView) - Screen(linear, kView)), 3);
     ExpectFrame(image, f);
     Image atKey = Render("keyframes", "spline", kSize, kSize, 3);
-    ExpectFrame(atKey, Key(3));  // the spline still passes through the keys
+    ExpectFrame(atKey, KeyFrame(3));  // the spline still passes through the keys
 }
 
 }  // namespace
