@@ -3,15 +3,19 @@
 // The smooth-shaded face of exercise 10.2 (demos/data/face.txt reflected about x = 0, unit size) with
 // texture coordinates made from the points' x, y: uv = .5 (1 + x, 1 + y), so the +/-1 square of the
 // face covers the 0-1 square of the image. The vertex shader transforms uv by the uniform
-// textureTransform = Translate(dx, dy, 0) * Scale(s) (identity by default: dx = dy = 0, s = 1), which
-// aligns the image with the mesh; the pixel shader lights the texel with Phong shading (sec. 10.1).
-// The image is a photo (assets/textures/chelsea.png, a cat: the book uses a person's face); T switches
-// to the numbered UV test image, and U turns lighting off so only the texel shows (for checking the
-// alignment).
+// textureTransform = Translate(dx, dy, 0) * Scale(sx, sy, 1), which aligns the image with the mesh; the
+// pixel shader lights the texel with Phong shading (sec. 10.1). The picture is a portrait (Eileen
+// Collins, assets/textures/astronaut.png), and the transform's defaults are what put its eyes on the
+// mesh's eyes and its mouth on the mesh's mouth: they are solved from those three features, measured
+// in the photo, and the mesh's eye and mouth vertices. T switches to the numbered UV test image, shown
+// with the identity transform (so the raw uvs show), and U turns lighting off so only the texel shows.
+// Differs from the book: the scale has an x and a y factor, not one s, since the photo's face is
+// shorter than the mesh's (with one s the eyes align but the photo's mouth lands on the upper lip).
 // Variant (Tab): one-sided — texture only on the side whose normal faces the eye; the back is plain
 // skin colour (sec. 12.4 "One-Sided Texture"). B turns the face around to show its back.
 // Keys: X / shift-X move the texture +/-.05 in u, Y / shift-Y in v; S / shift-S scale it by 1.1 / 1/1.1
-// (about uv = 0); R resets; drag rotates, shift-drag moves, wheel dollies.
+// (about uv = 0), H / shift-H its height only; R resets the image's transform; drag rotates,
+// shift-drag moves, wheel dollies.
 #include <string>
 #include <vector>
 
@@ -70,6 +74,37 @@ const char *pixelShader = R"(
     }
 )";
 
+// The photo's features, measured in pixels of the 512 x 512 image (top row 0): pupil centres and the
+// middle of the mouth between the lips.
+const vec2 photoLeftEye(203.3f, 99.5f), photoRightEye(246.8f, 101.6f), photoMouth(224.5f, 143.5f);
+constexpr int photoSize = 512;
+// The half face's vertices at the centre of its eye and on its mouth line (face.txt: 51 eye_c, 11 mouth);
+// ReflectHalf keeps them at these indices.
+constexpr int eyeVertex = 51, mouthVertex = 11;
+
+// The uv of pixel p of the photo (v up, as textures are read).
+vec2 PhotoUv(vec2 p) { return vec2((p.x + .5f) / photoSize, 1 - (p.y + .5f) / photoSize); }
+
+// A texture transform Translate(dx, dy, 0) * Scale(sx, sy, 1).
+struct TextureTransform {
+    float dx = 0, dy = 0, sx = 1, sy = 1;
+    mat4 Matrix() const { return Translate(dx, dy, 0) * Scale(sx, sy, 1); }
+};
+
+// The transform that takes the mesh's uvs of its eyes (eye, mirrored at 1 - eye.x) and mouth to the
+// photo's eyes and mouth: sx from the eyes' separation, sy from the eyes-to-mouth height, then the
+// translation that puts the eyes' midpoint on the photo's.
+TextureTransform AlignToPhoto(vec2 eye, vec2 mouth) {
+    vec2 left = PhotoUv(photoLeftEye), right = PhotoUv(photoRightEye), photoMid = (left + right) * .5f;
+    vec2 meshMid(.5f, eye.y);
+    TextureTransform t;
+    t.sx = (right.x - left.x) / (2 * eye.x - 1);
+    t.sy = (photoMid.y - PhotoUv(photoMouth).y) / (eye.y - mouth.y);
+    t.dx = photoMid.x - t.sx * meshMid.x;
+    t.dy = photoMid.y - t.sy * meshMid.y;
+    return t;
+}
+
 class TexturedFace : public Demo {
 public:
     // Builds the program, the face mesh with its uvs, and both textures (unit 0).
@@ -78,7 +113,7 @@ public:
         if (!program) return Fail("cannot build the shader program");
         std::string why;
         if (!BuildMesh(why)) return Fail(why);
-        photo = LoadTexture(FindAsset("textures/chelsea.png"), 0, true, &why);
+        photo = LoadTexture(FindAsset("textures/astronaut.png"), 0, true, &why);
         if (!why.empty()) status = why;  // the default checkerboard is shown instead
         uvTest = LoadTexture(FindAsset("textures/uvtest.png"), 0, true, &why);
         if (!why.empty()) status = why;
@@ -94,8 +129,7 @@ public:
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, showUvTest ? uvTest : photo);
         SetUniform(program, "textureImage", 0);
-        mat4 t = Translate(dx, dy, 0) * Scale(s);
-        SetUniform(program, "textureTransform", t);
+        SetUniform(program, "textureTransform", Current().Matrix());
         SetUniform(program, "modelview", back ? camera.modelview * RotateY(180) : camera.modelview);
         SetUniform(program, "persp", camera.persp);
         SetUniform(program, "oneSided", VariantIs("one-sided"));
@@ -114,13 +148,16 @@ public:
         if (camera.down) camera.MouseDrag(x, y, mods & ModShift);
     }
     void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
-    // Texture alignment (X, Y, S; shift the other way), R reset, T image, U lighting, B back.
+    // Alignment of the image shown (X, Y, S, H; shift the other way), R reset, T image, U lighting,
+    // B back.
     void Key(int key, int mods) override {
-        float sign = mods & ModShift ? -1.f : 1.f;
-        if (key == 'X') dx += sign * .05f;
-        if (key == 'Y') dy += sign * .05f;
-        if (key == 'S') s = mods & ModShift ? s / 1.1f : s * 1.1f;
-        if (key == 'R') dx = dy = 0, s = 1;
+        TextureTransform &t = Current();
+        float sign = mods & ModShift ? -1.f : 1.f, factor = mods & ModShift ? 1 / 1.1f : 1.1f;
+        if (key == 'X') t.dx += sign * .05f;
+        if (key == 'Y') t.dy += sign * .05f;
+        if (key == 'S') t.sx *= factor, t.sy *= factor;
+        if (key == 'H') t.sy *= factor;
+        if (key == 'R') t = showUvTest ? TextureTransform() : photoAligned;
         if (key == 'T') showUvTest = !showUvTest;
         if (key == 'U') lit = !lit;
         if (key == 'B') back = !back;
@@ -132,11 +169,13 @@ private:
     Buffer vertices, elements;
     size_t nTriangles = 0;
     Texture photo, uvTest;
-    float dx = 0, dy = 0, s = 1;  // the texture transform (sec. 12.5)
+    // The texture transforms (sec. 12.5): the photo's starts aligned, the UV test image's as the identity.
+    TextureTransform photoAligned, photoTransform, uvTestTransform;
     bool showUvTest = false, lit = true, back = false;
     // As smooth-face: 5 units away, turned 20 degrees about y.
     Camera camera{1, 1, vec3(0, 20, 0), vec3(0, 0, -5), 30};
 
+    TextureTransform &Current() { return showUvTest ? uvTestTransform : photoTransform; }
     // Reads and reflects the half face, sizes it to +/-1, and uploads points, normals and
     // uvs = .5 (1 + x, 1 + y) (sec. 12.5 STEP 2). On failure, why says what is wrong.
     bool BuildMesh(std::string &why) {
@@ -162,6 +201,7 @@ private:
             for (vec3 &n : normals) n = -n;
         std::vector<vec2> uvs;
         for (vec3 p : points) uvs.push_back(vec2(1 + p.x, 1 + p.y) * .5f);
+        photoTransform = photoAligned = AlignToPhoto(uvs[eyeVertex], uvs[mouthVertex]);
         size_t sizePts = points.size() * sizeof(vec3), sizeUvs = uvs.size() * sizeof(vec2);
         vao.Create();
         vertices.Create(GL_ARRAY_BUFFER, nullptr, 2 * sizePts + sizeUvs);
@@ -182,8 +222,9 @@ ABINITIO_DEMO(TexturedFace,
               {.id = "textured-face",
                .chapter = 12,
                .section = "12.5",
-               .title = "A texture-mapped face: uvs from x, y and a textureTransform",
-               .keys = "X/shift-X, Y/shift-Y: move the texture; S/shift-S: scale it; R: reset; T: photo / "
+               .title = "A texture-mapped face: uvs from x, y and a textureTransform that aligns the photo",
+               .keys = "X/shift-X, Y/shift-Y: move the texture; S/shift-S: scale it, H/shift-H: its height; R: "
+                       "reset; T: photo / "
                        "UV test image; U: lighting on/off; B: turn the face around; drag: rotate; "
                        "shift-drag: move; wheel: dolly; Tab: next variant",
                .variants = {{"one-sided", "texture on the front only; the back is plain (sec. 12.4)"}}});

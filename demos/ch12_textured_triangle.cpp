@@ -9,13 +9,22 @@
 // corner of the texture lands where.
 // Variants (Tab): changed-uvs — figure 12-2: the same triangle with uvs {0,1}, {1,1}, {1,0}, so the
 // lower-right half of the image covers it, turned a quarter; changed-shape — figure 12-3: the top
-// corner moved right with the same uvs, so the texture stretches and shears with the triangle.
-// Keys: T photo / UV test image; drag rotates, shift-drag moves, wheel dollies.
+// corner moved right with the same uvs, so the texture stretches and shears with the triangle;
+// bump — exercise 14.5, the bump-mapped triangle: this textured triangle with sec. 14.4's pixel shader,
+// texture and bump together. The depth map of interest is the Earth's elevation
+// (assets/textures/earth/srtm_ramp2...jpg, brighter is higher), made into a bump map by the book's
+// GetNormals(filename), with its paired colour map (land_shallow_topo) as the texture, so the upper-left
+// half of the world (the Americas) shows its mountains in relief under a light from the upper left. The
+// triangle's U and V axes are sec. 14.2's M = P Invert(T), constant over the one triangle. (A variant
+// of this demo rather than of bump-quad, as the exercise applies ch. 14 to the textured triangle.)
+// Keys: T photo / UV test image (bump: N turns the bump map off); drag rotates, shift-drag moves,
+// wheel dollies.
 #include <string>
 
 #include "abinitio/Camera.h"
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
+#include "abinitio/PixelArrays.h"
 #include "abinitio/Texture.h"
 
 using namespace abinitio;
@@ -36,17 +45,34 @@ const char *vertexShader = R"(
 )";
 
 // The texel at the interpolated uv, times sec. 9.2's intensity (ambient + two-sided diffuse) for the
-// triangle's one normal; the light lies near the eye, so head on the intensity is 1.
+// triangle's one normal; the light lies near the eye, so head on the intensity is 1. When bumped
+// (sec. 14.4), the normal is the bump map's, taken into the triangle's frame U, V, N, and lit one-sided.
 const char *pixelShader = R"(
     #version 410 core
     in vec2 vuv;
     out vec4 pColor;
-    uniform sampler2D textureImage;
+    uniform sampler2D textureImage, bumpMap;
     uniform mat4 modelview;
     uniform vec3 lightVec = vec3(.3, .3, 1);   // direction to the light, eye space
+    uniform bool bumped = false;
+    uniform vec3 uAxis, vAxis;                 // the triangle's frame, object space
+    // Red and green map to [-1, 1], blue to [0, 1] (GetNormals of sec. 14.1).
+    vec3 BumpNormal() {
+        vec4 bumpV = texture(bumpMap, vuv);
+        return normalize(vec3(2 * bumpV.r - 1, 2 * bumpV.g - 1, bumpV.b));
+    }
+    // Transforms vector b by the reference frame u, v, n.
+    vec3 TransformToLocal(vec3 b, vec3 u, vec3 v, vec3 n) {
+        return normalize(b.x * u + b.y * v + b.z * n);
+    }
     void main() {
-        vec3 N = normalize(mat3(modelview) * vec3(0, 0, 1));
-        float intensity = clamp(.15 + abs(dot(N, normalize(lightVec))), 0, 1);
+        vec3 N = normalize(mat3(modelview) * vec3(0, 0, 1)), L = normalize(lightVec);
+        float intensity = clamp(.15 + abs(dot(N, L)), 0, 1);
+        if (bumped) {
+            vec3 u = normalize(mat3(modelview) * uAxis), v = normalize(mat3(modelview) * vAxis);
+            vec3 n = TransformToLocal(BumpNormal(), u, v, N);
+            intensity = clamp(.15 + max(0, dot(n, L)), 0, 1);
+        }
         vec3 texColor = texture(textureImage, vuv).rgb;  // ignore alpha
         pColor = vec4(intensity * texColor, 1);          // make opaque
     }
@@ -57,6 +83,22 @@ const vec3 bookPoints[] = {{-.4f, -.5f, 0}, {-.1f, .8f, 0}, {.6f, -.5f, 0}};
 const vec3 movedPoints[] = {{-.4f, -.5f, 0}, {.5f, .8f, 0}, {.6f, -.5f, 0}};
 const vec2 bookUvs[] = {{0, 0}, {0, 1}, {1, 1}};
 const vec2 changedUvs[] = {{0, 1}, {1, 1}, {1, 0}};
+// The bump variant's maps (a paired depth and colour map), depth incline and light from the upper left.
+const char *depthFile = "textures/earth/srtm_ramp2.world.5400x2700.jpg",
+           *earthFile = "textures/earth/land_shallow_topo_2048.jpg";
+constexpr float kDepthIncline = .15f;
+const vec3 kRakingLight(-.6f, .6f, .55f);
+constexpr int bumpUnit = 1;
+
+// Sec. 14.2: the affine M with p = M (t, 1) for the triangle's three points and uvs takes the texture
+// axes into object space, the triangle's local u and v axes.
+void TriangleAxes(const vec3 *p, const vec2 *t, vec3 &uAxis, vec3 &vAxis) {
+    mat3 P = Transpose(mat3(p[0], p[1], p[2]));
+    mat3 T = Transpose(mat3(vec3(t[0], 1), vec3(t[1], 1), vec3(t[2], 1)));
+    mat3 M = P * Invert(T);
+    uAxis = normalize(M * vec3(1, 0, 0));
+    vAxis = normalize(M * vec3(0, 1, 0));
+}
 
 class TexturedTriangle : public Demo {
 public:
@@ -73,8 +115,11 @@ public:
         VariantChanged();
         return true;
     }
-    // Each variant has its own points or uvs: one buffer, points then uvs (sec. 12.4 InitVertexBuffer).
+    // Each variant has its own points or uvs: one buffer, points then uvs (sec. 12.4 InitVertexBuffer);
+    // the bump variant reads its maps the first time it is shown.
     void VariantChanged() override {
+        std::string why;
+        if (VariantIs("bump") && !earth && !ReadBumpMaps(why)) status = why;
         const vec3 *points = VariantIs("changed-shape") ? movedPoints : bookPoints;
         const vec2 *uvs = VariantIs("changed-uvs") ? changedUvs : bookUvs;
         size_t sizePts = sizeof(bookPoints), sizeUvs = sizeof(bookUvs);
@@ -85,6 +130,7 @@ public:
         VertexAttribPointer(program, "point", 3, 0, size_t(0));
         VertexAttribPointer(program, "uv", 2, 0, sizePts);
         glBindVertexArray(0);
+        TriangleAxes(points, uvs, uAxis, vAxis);
     }
     void Resize(int width, int height) override { camera.Resize(width, height); }
     // Binds the chosen texture to its unit, tells the shader the unit, and draws the triangle.
@@ -94,8 +140,17 @@ public:
         glEnable(GL_DEPTH_TEST);
         glUseProgram(program);
         glActiveTexture(GL_TEXTURE0 + textureUnit);
-        glBindTexture(GL_TEXTURE_2D, showUvTest ? uvTest : photo);
+        bool bump = VariantIs("bump") && earth;
+        glBindTexture(GL_TEXTURE_2D, bump ? earth : showUvTest ? uvTest : photo);
         SetUniform(program, "textureImage", textureUnit);
+        glActiveTexture(GL_TEXTURE0 + bumpUnit);
+        glBindTexture(GL_TEXTURE_2D, bumpMap);
+        SetUniform(program, "bumpMap", bumpUnit);
+        glActiveTexture(GL_TEXTURE0);
+        SetUniform(program, "bumped", bump && bumpOn);
+        SetUniform(program, "lightVec", bump ? kRakingLight : vec3(.3f, .3f, 1));
+        SetUniform(program, "uAxis", uAxis);
+        SetUniform(program, "vAxis", vAxis);
         SetUniform(program, "modelview", camera.modelview);
         SetUniform(program, "persp", camera.persp);
         vao.Bind();
@@ -114,6 +169,7 @@ public:
     void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
     void Key(int key, int) override {
         if (key == 'T') showUvTest = !showUvTest;
+        if (key == 'N') bumpOn = !bumpOn;
     }
 
 private:
@@ -121,8 +177,24 @@ private:
     VertexArray vao;
     Buffer vertices;
     int textureUnit = 0;  // the GPU texture unit, chosen by the application
-    Texture photo, uvTest;
-    bool showUvTest = false;
+    Texture photo, uvTest, earth, bumpMap;
+    bool showUvTest = false, bumpOn = true;
+    vec3 uAxis, vAxis;  // the triangle's local frame (sec. 14.2)
+
+    // The bump variant's colour map and, from the depth map by GetNormals (sec. 14.1), its bump map;
+    // false with why naming the file that cannot be read. Read when the bump variant is first shown.
+    bool ReadBumpMaps(std::string &why) {
+        std::string depth = FindAsset(depthFile), colour = FindAsset(earthFile);
+        if (depth.empty() || colour.empty()) return why = std::string("cannot find ") + depthFile + " or " + earthFile, false;
+        if (!ReadTexture(colour, earth, textureUnit, true, &why)) return false;
+        int w = 0, h = 0;
+        unsigned char *normalPixels = GetNormals(depth.c_str(), &w, &h, kDepthIncline);
+        if (!normalPixels) return why = depth + ": cannot be read as a depth map", false;
+        bumpMap = LoadTexture(normalPixels, w, h, 3, bumpUnit);
+        ForgetPixelArray(normalPixels);
+        delete[] normalPixels;
+        return true;
+    }
     // Head on, the triangle (x -.4..6, y -.5..8) centred in the view.
     Camera camera{1, 1, vec3(0, 0, 0), vec3(-.1f, -.15f, -3), 30};
 };
@@ -136,6 +208,7 @@ ABINITIO_DEMO(TexturedTriangle,
                        "wheel: dolly; Tab: next variant",
                .variants = {
                    {"changed-uvs", "figure 12-2: uvs {0,1}, {1,1}, {1,0} show the other half, turned"},
-                   {"changed-shape", "figure 12-3: the top corner moved; the texture stretches with it"}}});
+                   {"changed-shape", "figure 12-3: the top corner moved; the texture stretches with it"},
+                   {"bump", "exercise 14.5: texture and bump map together (the Earth and its elevation)"}}});
 
 }  // namespace

@@ -8,7 +8,9 @@
 // the same shared vertices shade flat per triangle; textured — exercise 15.5: the cow's texture
 // through the file's uvs, modulated by the lighting; culled — sec 15.4: the near half is cut away by a
 // cleaving plane and back faces are culled, so the inside of the far half (all back faces) vanishes
-// and the background shows through the cut (C turns culling off to see the inside).
+// and the background shows through the cut (C turns culling off to see the inside); stl and
+// stl-binary — sec 15.1: a spider read from an ASCII and from a binary STL file (assets/meshes/stl, the
+// same model in both formats): STL has one normal per facet and no uvs, so it is shown faceted.
 // Keys: drag rotates, shift-drag or right-drag moves, wheel dollies; F faceted, T texture,
 // C culling, X the cleaving plane.
 #include <algorithm>
@@ -25,28 +27,29 @@ using namespace abinitio;
 namespace {
 
 const char *meshFile = "meshes/spot/spot_triangulated.obj";
+const char *asciiStlFile = "meshes/stl/Spider_ascii.stl", *binaryStlFile = "meshes/stl/Spider_binary.stl";
 const char *textureFile = "meshes/spot/spot_texture.png";
 const vec3 background(.18f, .2f, .24f);
 const vec3 plainColor(.5f, .68f, .95f);  // a cool blue, far from every colour of the texture
 
 class MeshViewer : public Demo {
 public:
-    // Reads the mesh and its texture once; the topology is computed once, as it never changes.
+    // Reads the variant's mesh and the cow's texture.
     bool Init() override {
-        std::string path = FindAsset(meshFile), error;
-        if (path.empty()) return Fail(std::string("cannot find asset ") + meshFile);
-        if (!mesh.Read(path, &error)) return Fail(error);
-        std::string texPath = FindAsset(textureFile);
+        std::string error, texPath = FindAsset(textureFile);
+        if (!ReadVariantMesh(&error)) return Fail(error);
         if (texPath.empty() || !mesh.ReadTexture(texPath, &error))
             status = texPath.empty() ? std::string("cannot find asset ") + textureFile : error;
-        euler = mesh.Euler();
-        genus = mesh.Genus();
         mesh.style.color = plainColor;
         ApplyVariant();
         return true;
     }
-    // Each variant starts from its own switches; the keys then toggle them.
-    void VariantChanged() override { ApplyVariant(); }
+    // Each variant starts from its own switches (and file); the keys then toggle them.
+    void VariantChanged() override {
+        std::string error;
+        if (!ReadVariantMesh(&error)) status = error;
+        ApplyVariant();
+    }
     void Resize(int width, int height) override { camera.Resize(width, height); }
     void Display(double) override {
         glClearColor(background.x, background.y, background.z, 1);
@@ -55,8 +58,11 @@ public:
         mesh.Display(camera);
         // Text scaled down with small windows so the line still fits (18 pixels from 400 high up).
         float size = std::clamp(float(Height()) / 22, 8.f, 18.f);
-        RenderText(size * .6f, Height() - 1.5f * size, vec3(1, 1, 1), size, "V-E+F = %d   genus %d", euler,
-                   genus);
+        if (genus >= 0)
+            RenderText(size * .6f, Height() - 1.5f * size, vec3(1, 1, 1), size, "V-E+F = %d   genus %d", euler,
+                       genus);
+        else
+            RenderText(size * .6f, Height() - 1.5f * size, vec3(1, 1, 1), size, "V-E+F = %d   not closed", euler);
     }
     void MouseButton(float x, float y, int button, bool down, int mods) override {
         if (down)
@@ -82,9 +88,21 @@ private:
     // Three-quarter front view of the cow, 5 units away.
     Camera camera{1, 1, vec3(15, 145, 0), vec3(0, 0, -5), 30};
 
+    // Reads the variant's file (the cow, or the spider of an stl variant) unless it is the one shown;
+    // the topology is computed once per file, as it never changes.
+    bool ReadVariantMesh(std::string *error) {
+        const char *file = VariantIs("stl") ? asciiStlFile : VariantIs("stl-binary") ? binaryStlFile : meshFile;
+        std::string path = FindAsset(file);
+        if (path.empty()) return *error = std::string("cannot find asset ") + file, false;
+        if (path == mesh.file) return true;
+        if (!mesh.Read(path, error)) return false;
+        euler = mesh.Euler();
+        genus = mesh.Genus();
+        return true;
+    }
     void ApplyVariant() {
         MeshStyle &s = mesh.style;
-        s.faceted = VariantIs("faceted");
+        s.faceted = VariantIs("faceted") || VariantIs("stl") || VariantIs("stl-binary");
         s.useTexture = VariantIs("textured");
         s.cullBackFaces = s.useCleaver = VariantIs("culled");
         // The cut removes the half nearer the initial view (object z < 0), opening the inside to it.
@@ -102,6 +120,8 @@ ABINITIO_DEMO(MeshViewer,
                .variants = {
                    {"faceted", "sec 15.3: flat shading from dFdx/dFdy, no duplicated vertices"},
                    {"textured", "exercise 15.5: the texture through the mesh's uvs"},
-                   {"culled", "sec 15.4: cut open, back faces culled: the background shows inside"}}});
+                   {"culled", "sec 15.4: cut open, back faces culled: the background shows inside"},
+                   {"stl", "sec 15.1: a mesh from an ASCII STL file, faceted"},
+                   {"stl-binary", "sec 15.1: the same mesh from a binary STL file"}}});
 
 }  // namespace

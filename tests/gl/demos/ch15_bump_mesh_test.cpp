@@ -1,0 +1,86 @@
+// Probes of bump-mesh (exercise 15.6): the bump-mapped cow differs from the plain one exactly where
+// the bump map (shown by the normals variant) tilts off flat, and nowhere else; dragging the light's
+// disk moves the highlight with it.
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include "Harness.h"
+#include "abinitio/Camera.h"
+
+namespace abinitio::test {
+namespace {
+
+constexpr int kSize = 320;
+const Rgb kBackground{46, 51, 61};
+
+// Where the demo puts its light at first (demos/ch15_bump_mesh.cpp: eye space (-.6, .6, -3)).
+vec2 LightPixel() {
+    Camera camera(kSize, kSize, vec3(15, 145, 0), vec3(0, 0, -5), 30);
+    return ScreenPoint(vec3(-.6f, .6f, -3), camera.persp, kSize, kSize);
+}
+bool IsDisk(Rgb p) { return p.r > 150 && p.g < 90 && p.b < 90; }
+bool IsMesh(Rgb p) { return Distance(p, kBackground) > 12 && !IsDisk(p); }
+int Brightness(Rgb p) { return p.r + p.g + p.b; }
+
+PROBE_TEST("bump-mesh", BumpsShowExactlyWhereTheDepthMapHasRelief) {
+    Image bumped = Render("bump-mesh", "", kSize, kSize, 1), plain = Render("bump-mesh", "plain", kSize, kSize, 1),
+          normals = Render("bump-mesh", "normals", kSize, kSize, 1);
+    ASSERT_FALSE(bumped.Empty() || plain.Empty() || normals.Empty());
+    int relief = 0, reliefDiffers = 0, flat = 0, flatDiffers = 0;
+    for (int y = 1; y < kSize - 1; y++)
+        for (int x = 1; x < kSize - 1; x++) {
+            // whole 3x3 neighbourhoods of the mesh, away from the silhouette and the light's disk
+            bool inside = true;
+            for (int dy = -1; dy <= 1; dy++)
+                for (int dx = -1; dx <= 1; dx++) inside = inside && IsMesh(Pixel(normals, x + dx, y + dy));
+            if (!inside) continue;
+            int d = Distance(Pixel(bumped, x, y), Pixel(plain, x, y));
+            int tilt = Distance(Pixel(normals, x, y), Rgb{127, 127, 255});  // GetNormals' flat (0, 0, 1)
+            if (tilt > 40) relief++, reliefDiffers += d > 12;
+            if (tilt <= 2) flat++, flatDiffers += d > 6;
+        }
+    std::printf("bump-mesh: %d relief pixels, %d differ; %d flat pixels, %d differ\n", relief, reliefDiffers,
+                flat, flatDiffers);
+    EXPECT_GT(relief, 1500) << "the cow's patches should show in the bump map";
+    EXPECT_GT(flat, 10000);
+    EXPECT_GT(reliefDiffers, relief * 7 / 10) << "the bump map does not change the shading on the relief";
+    EXPECT_LT(flatDiffers, flat / 100) << "the shading changed where the depth map is flat";
+}
+
+// The centroid of the brightest mesh pixels (the specular highlights), and how many there are.
+vec2 Highlight(const Image &image, int *count) {
+    int brightest = 0;
+    for (int y = 0; y < kSize; y++)
+        for (int x = 0; x < kSize; x++)
+            if (IsMesh(Pixel(image, x, y))) brightest = std::max(brightest, Brightness(Pixel(image, x, y)));
+    vec2 sum(0, 0);
+    int n = 0;
+    for (int y = 0; y < kSize; y++)
+        for (int x = 0; x < kSize; x++) {
+            Rgb p = Pixel(image, x, y);
+            if (IsMesh(p) && Brightness(p) > brightest - 40) sum = sum + vec2(float(x), float(y)), n++;
+        }
+    *count = n;
+    return n ? sum / float(n) : sum;
+}
+
+PROBE_TEST("bump-mesh", DraggingTheLightMovesTheHighlight) {
+    vec2 from = LightPixel(), to = from + vec2(110, -40);
+    Image before = Render("bump-mesh", "", kSize, kSize, 1),
+          after = Render("bump-mesh", "", kSize, kSize, 1, DragScript(from, to));
+    ASSERT_FALSE(before.Empty() || after.Empty());
+    EXPECT_TRUE(IsDisk(Pixel(before, int(from.x), int(from.y)))) << "the light's disk is not where expected";
+    EXPECT_TRUE(IsDisk(Pixel(after, int(to.x), int(to.y)))) << "the disk did not follow the drag";
+    int nBefore = 0, nAfter = 0;
+    vec2 a = Highlight(before, &nBefore), b = Highlight(after, &nAfter);
+    std::printf("highlight at (%.0f, %.0f) from %d pixels, after the drag (%.0f, %.0f) from %d\n", a.x, a.y,
+                nBefore, b.x, b.y, nAfter);
+    EXPECT_GT(nBefore, 20);
+    EXPECT_GT(nAfter, 20);
+    EXPECT_GT(b.x - a.x, 25) << "the highlight should move right with the light";
+    EXPECT_GT(MeanDifference(before, after), 3);
+}
+
+}  // namespace
+}  // namespace abinitio::test
