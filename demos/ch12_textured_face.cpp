@@ -75,7 +75,7 @@ const char *pixelShader = R"(
 )";
 
 // The photo's features, measured in pixels of the 512 x 512 image (top row 0): pupil centres and the
-// middle of the mouth between the lips.
+// middle of the mouth between the lips (only its height is used: the face is symmetric about x = 0).
 const vec2 photoLeftEye(203.3f, 99.5f), photoRightEye(246.8f, 101.6f), photoMouth(224.5f, 143.5f);
 constexpr int photoSize = 512;
 // The half face's vertices at the centre of its eye and on its mouth line (face.txt: 51 eye_c, 11 mouth);
@@ -175,6 +175,7 @@ private:
     // As smooth-face: 5 units away, turned 20 degrees about y.
     Camera camera{1, 1, vec3(0, 20, 0), vec3(0, 0, -5), 30};
 
+    // The transform of the image shown, which the keys change.
     TextureTransform &Current() { return showUvTest ? uvTestTransform : photoTransform; }
     // Reads and reflects the half face, sizes it to +/-1, and uploads points, normals and
     // uvs = .5 (1 + x, 1 + y) (sec. 12.5 STEP 2). On failure, why says what is wrong.
@@ -201,6 +202,10 @@ private:
             for (vec3 &n : normals) n = -n;
         std::vector<vec2> uvs;
         for (vec3 p : points) uvs.push_back(vec2(1 + p.x, 1 + p.y) * .5f);
+        if (uvs.size() <= size_t(eyeVertex)) {
+            why = "face.txt has no eye vertex " + std::to_string(eyeVertex);
+            return false;
+        }
         photoTransform = photoAligned = AlignToPhoto(uvs[eyeVertex], uvs[mouthVertex]);
         size_t sizePts = points.size() * sizeof(vec3), sizeUvs = uvs.size() * sizeof(vec2);
         vao.Create();
@@ -223,10 +228,9 @@ ABINITIO_DEMO(TexturedFace,
                .chapter = 12,
                .section = "12.5",
                .title = "A texture-mapped face: uvs from x, y and a textureTransform that aligns the photo",
-               .keys = "X/shift-X, Y/shift-Y: move the texture; S/shift-S: scale it, H/shift-H: its height; R: "
-                       "reset; T: photo / "
-                       "UV test image; U: lighting on/off; B: turn the face around; drag: rotate; "
-                       "shift-drag: move; wheel: dolly; Tab: next variant",
+               .keys = "X/shift-X, Y/shift-Y: move the texture; S/shift-S: scale it, H/shift-H: its height; "
+                       "R: reset; T: photo / UV test image; U: lighting on/off; B: turn the face around; "
+                       "drag: rotate; shift-drag: move; wheel: dolly; Tab: next variant",
                .variants = {{"one-sided", "texture on the front only; the back is plain (sec. 12.4)"}}});
 
 }  // namespace

@@ -185,7 +185,8 @@ private:
     // false with why naming the file that cannot be read. Read when the bump variant is first shown.
     bool ReadBumpMaps(std::string &why) {
         std::string depth = FindAsset(depthFile), colour = FindAsset(earthFile);
-        if (depth.empty() || colour.empty()) return why = std::string("cannot find ") + depthFile + " or " + earthFile, false;
+        if (depth.empty() || colour.empty())
+            return why = std::string("cannot find ") + depthFile + " or " + earthFile, false;
         if (!ReadTexture(colour, earth, textureUnit, true, &why)) return false;
         int w = 0, h = 0;
         unsigned char *normalPixels = GetNormals(depth.c_str(), &w, &h, kDepthIncline);

@@ -99,7 +99,8 @@ class BumpMesh : public Demo {
 public:
     bool Init() override {
         std::string error, path = FindAsset(meshFile), texPath = FindAsset(textureFile);
-        if (path.empty() || texPath.empty()) return Fail(std::string("cannot find ") + meshFile + " or its texture");
+        if (path.empty() || texPath.empty())
+            return Fail(std::string("cannot find ") + meshFile + " or its texture");
         if (!mesh.Read(path, &error)) return Fail(error);
         if (mesh.uvs.empty()) return Fail(path + ": the mesh has no uvs to bump-map through");
         Image texture;

@@ -59,10 +59,11 @@ public:
         // Text scaled down with small windows so the line still fits (18 pixels from 400 high up).
         float size = std::clamp(float(Height()) / 22, 8.f, 18.f);
         if (genus >= 0)
-            RenderText(size * .6f, Height() - 1.5f * size, vec3(1, 1, 1), size, "V-E+F = %d   genus %d", euler,
-                       genus);
+            RenderText(size * .6f, Height() - 1.5f * size, vec3(1, 1, 1), size, "V-E+F = %d   genus %d",
+                       euler, genus);
         else
-            RenderText(size * .6f, Height() - 1.5f * size, vec3(1, 1, 1), size, "V-E+F = %d   not closed", euler);
+            RenderText(size * .6f, Height() - 1.5f * size, vec3(1, 1, 1), size, "V-E+F = %d   not closed",
+                       euler);
     }
     void MouseButton(float x, float y, int button, bool down, int mods) override {
         if (down)
@@ -91,7 +92,9 @@ private:
     // Reads the variant's file (the cow, or the spider of an stl variant) unless it is the one shown;
     // the topology is computed once per file, as it never changes.
     bool ReadVariantMesh(std::string *error) {
-        const char *file = VariantIs("stl") ? asciiStlFile : VariantIs("stl-binary") ? binaryStlFile : meshFile;
+        const char *file = VariantIs("stl")          ? asciiStlFile
+                           : VariantIs("stl-binary") ? binaryStlFile
+                                                     : meshFile;
         std::string path = FindAsset(file);
         if (path.empty()) return *error = std::string("cannot find asset ") + file, false;
         if (path == mesh.file) return true;
@@ -117,11 +120,10 @@ ABINITIO_DEMO(MeshViewer,
                .title = "Mesh from file: OBJ mesh, faceted vs smooth, texture, back-face culling",
                .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; F: faceted; T: texture; "
                        "C: back-face culling; X: cleaving plane; Tab: next variant",
-               .variants = {
-                   {"faceted", "sec 15.3: flat shading from dFdx/dFdy, no duplicated vertices"},
-                   {"textured", "exercise 15.5: the texture through the mesh's uvs"},
-                   {"culled", "sec 15.4: cut open, back faces culled: the background shows inside"},
-                   {"stl", "sec 15.1: a mesh from an ASCII STL file, faceted"},
-                   {"stl-binary", "sec 15.1: the same mesh from a binary STL file"}}});
+               .variants = {{"faceted", "sec 15.3: flat shading from dFdx/dFdy, no duplicated vertices"},
+                            {"textured", "exercise 15.5: the texture through the mesh's uvs"},
+                            {"culled", "sec 15.4: cut open, back faces culled: the background shows inside"},
+                            {"stl", "sec 15.1: a mesh from an ASCII STL file, faceted"},
+                            {"stl-binary", "sec 15.1: the same mesh from a binary STL file"}}});
 
 }  // namespace

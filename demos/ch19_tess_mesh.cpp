@@ -166,7 +166,8 @@ float SampleHeight(const Image &map, vec2 uv) {
     int x0 = int(std::floor(x)), y0 = int(std::floor(y));
     float fx = x - x0, fy = y - y0;
     auto at = [&](int i, int j) {
-        return map.At((i % map.width + map.width) % map.width, (j % map.height + map.height) % map.height)[0] /
+        return map.At((i % map.width + map.width) % map.width,
+                      (j % map.height + map.height) % map.height)[0] /
                255.f;
     };
     return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) +
@@ -180,7 +181,8 @@ std::vector<float> SeamHeights(const Mesh &mesh, const Image &heights) {
     int n = WeldPoints(mesh.points, remap);
     std::vector<float> sum(n, 0), seam(mesh.points.size(), -1);
     std::vector<int> count(n, 0);
-    for (size_t i = 0; i < remap.size(); i++) sum[remap[i]] += SampleHeight(heights, mesh.uvs[i]), count[remap[i]]++;
+    for (size_t i = 0; i < remap.size(); i++)
+        sum[remap[i]] += SampleHeight(heights, mesh.uvs[i]), count[remap[i]]++;
     for (size_t i = 0; i < remap.size(); i++)
         if (count[remap[i]] > 1) seam[i] = sum[remap[i]] / count[remap[i]];
     return seam;
@@ -190,9 +192,11 @@ class TessMesh : public Demo {
 public:
     bool Init() override {
         std::string error, file = FindAsset(meshFile), texPath = FindAsset(textureFile);
-        if (file.empty() || texPath.empty()) return Fail(std::string("cannot find ") + meshFile + " or its texture");
+        if (file.empty() || texPath.empty())
+            return Fail(std::string("cannot find ") + meshFile + " or its texture");
         if (!mesh.Read(file, &error)) return Fail(error);
-        if (mesh.uvs.empty()) return Fail(file + ": the mesh has no uvs for its height, bump and texture maps");
+        if (mesh.uvs.empty())
+            return Fail(file + ": the mesh has no uvs for its height, bump and texture maps");
         Image texture;
         if (!ReadImage(texPath, texture, &error)) return Fail(error);
         program.Reset(LinkProgramViaCode(&vShader, &tcShader, &teShader, nullptr, &pShader));
@@ -249,8 +253,7 @@ public:
     void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
     void Key(int key, int) override {
         if (key == '=' || key == Key::KeypadAdd) displacement = std::min(.2f, displacement + .01f);
-        if (key == '-' || key == Key::KeypadSubtract)
-            displacement = std::max(0.f, displacement - .01f);
+        if (key == '-' || key == Key::KeypadSubtract) displacement = std::max(0.f, displacement - .01f);
         if (key == '[') level = std::max(1, level - 1);
         if (key == ']') level = std::min(16, level + 1);
         if (key == 'B') reverse = !reverse;
@@ -279,7 +282,8 @@ private:
         textureMap = LoadTexture(texture, textureUnit);
         heightMap = LoadTexture(heights, heightUnit, false);
         std::vector<unsigned char> depthPixels = kit::GreyTopRowFirst(heights);
-        unsigned char *normalPixels = GetNormals(depthPixels.data(), heights.width, heights.height, 1, kIncline);
+        unsigned char *normalPixels =
+            GetNormals(depthPixels.data(), heights.width, heights.height, 1, kIncline);
         normalMap = LoadTexture(normalPixels, heights.width, heights.height, 3, normalUnit);
         ForgetPixelArray(normalPixels);
         delete[] normalPixels;
@@ -292,8 +296,8 @@ private:
         size_t n = mesh.points.size(), sizePts = n * sizeof(vec3), sizeUvs = n * sizeof(vec2);
         vao.Create();
         vbo.Create(GL_ARRAY_BUFFER, nullptr, 4 * sizePts + sizeUvs + n * sizeof(float));
-        const void *parts[] = {mesh.points.data(), mesh.normals.data(), mesh.uvs.data(), us.data(), vs.data(),
-                               seamHeights.data()};
+        const void *parts[] = {mesh.points.data(), mesh.normals.data(), mesh.uvs.data(),
+                               us.data(),          vs.data(),           seamHeights.data()};
         size_t sizes[] = {sizePts, sizePts, sizeUvs, sizePts, sizePts, n * sizeof(float)}, offsets[6], at = 0;
         for (int i = 0; i < 6; i++) {
             offsets[i] = at;
@@ -311,17 +315,17 @@ private:
     }
 };
 
-ABINITIO_DEMO(TessMesh,
-              {.id = "tess-mesh",
-               .chapter = 19,
-               .section = "19.7",
-               .title = "Triangle mesh tessellated, displaced by a height map, bump- and texture-mapped, back "
-                        "faces lit in one pass",
-               .keys = "drag: rotate; shift-drag: move; wheel: dolly; + / -: displacement; [ / ]: level; "
-                       "B: back-face reversal; Tab: next variant",
-               .variants = {
-                   {"flat", "zero displacement (still bump- and texture-mapped): the plain mesh's silhouette"},
-                   {"open", "the near half cut away: the inside (back faces) lit by the one-pass reversal"},
-                   {"unlit-backs", "the same opening without the reversal: back faces dark"}}});
+ABINITIO_DEMO(
+    TessMesh,
+    {.id = "tess-mesh",
+     .chapter = 19,
+     .section = "19.7",
+     .title = "Triangle mesh tessellated, displaced by a height map, bump- and texture-mapped, back "
+              "faces lit in one pass",
+     .keys = "drag: rotate; shift-drag: move; wheel: dolly; + / -: displacement; [ / ]: level; "
+             "B: back-face reversal; Tab: next variant",
+     .variants = {{"flat", "zero displacement (still bump- and texture-mapped): the plain mesh's silhouette"},
+                  {"open", "the near half cut away: the inside (back faces) lit by the one-pass reversal"},
+                  {"unlit-backs", "the same opening without the reversal: back faces dark"}}});
 
 }  // namespace

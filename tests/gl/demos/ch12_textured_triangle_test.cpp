@@ -33,8 +33,9 @@ int Relief(const Image &depth, vec2 uv, int r) {
 PROBE_TEST("textured-triangle", BumpVariantShadesTheDepthMapsRelief) {
     Image depth;
     std::string error;
-    ASSERT_TRUE(ReadImage(std::string(ABINITIO_SOURCE_DIR) + "/assets/textures/earth/srtm_ramp2.world.5400x2700.jpg",
-                          depth, &error))
+    ASSERT_TRUE(
+        ReadImage(std::string(ABINITIO_SOURCE_DIR) + "/assets/textures/earth/srtm_ramp2.world.5400x2700.jpg",
+                  depth, &error))
         << error;
     Image bumped = Render("textured-triangle", "bump", kSize, kSize, .3),
           unbumped = Render("textured-triangle", "bump", kSize, kSize, .3, "0.1 key N");

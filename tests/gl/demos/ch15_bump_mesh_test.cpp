@@ -1,6 +1,6 @@
 // Probes of bump-mesh (exercise 15.6): the bump-mapped cow differs from the plain one exactly where
 // the bump map (shown by the normals variant) tilts off flat, and nowhere else; dragging the light's
-// disk moves the highlight with it.
+// disk from the upper left to the upper right moves the highlight and the lit side with it.
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -24,7 +24,8 @@ bool IsMesh(Rgb p) { return Distance(p, kBackground) > 12 && !IsDisk(p); }
 int Brightness(Rgb p) { return p.r + p.g + p.b; }
 
 PROBE_TEST("bump-mesh", BumpsShowExactlyWhereTheDepthMapHasRelief) {
-    Image bumped = Render("bump-mesh", "", kSize, kSize, 1), plain = Render("bump-mesh", "plain", kSize, kSize, 1),
+    Image bumped = Render("bump-mesh", "", kSize, kSize, 1),
+          plain = Render("bump-mesh", "plain", kSize, kSize, 1),
           normals = Render("bump-mesh", "normals", kSize, kSize, 1);
     ASSERT_FALSE(bumped.Empty() || plain.Empty() || normals.Empty());
     int relief = 0, reliefDiffers = 0, flat = 0, flatDiffers = 0;
@@ -48,38 +49,46 @@ PROBE_TEST("bump-mesh", BumpsShowExactlyWhereTheDepthMapHasRelief) {
     EXPECT_LT(flatDiffers, flat / 100) << "the shading changed where the depth map is flat";
 }
 
-// The centroid of the brightest mesh pixels (the specular highlights), and how many there are.
-vec2 Highlight(const Image &image, int *count) {
-    int brightest = 0;
-    for (int y = 0; y < kSize; y++)
-        for (int x = 0; x < kSize; x++)
-            if (IsMesh(Pixel(image, x, y))) brightest = std::max(brightest, Brightness(Pixel(image, x, y)));
-    vec2 sum(0, 0);
-    int n = 0;
+// Mean brightness of the mesh pixels left and right of the image's middle, and the centroid of the
+// brightest ones (within 60 of the brightest: the highlights).
+struct Lighting {
+    double left = 0, right = 0;
+    vec2 highlight;
+};
+Lighting Measure(const Image &image) {
+    int brightest = 0, nLeft = 0, nRight = 0, nHigh = 0;
+    Lighting m;
     for (int y = 0; y < kSize; y++)
         for (int x = 0; x < kSize; x++) {
             Rgb p = Pixel(image, x, y);
-            if (IsMesh(p) && Brightness(p) > brightest - 40) sum = sum + vec2(float(x), float(y)), n++;
+            if (!IsMesh(p)) continue;
+            brightest = std::max(brightest, Brightness(p));
+            (x < kSize / 2 ? m.left : m.right) += Brightness(p);
+            (x < kSize / 2 ? nLeft : nRight)++;
         }
-    *count = n;
-    return n ? sum / float(n) : sum;
+    vec2 sum(0, 0);
+    for (int y = 0; y < kSize; y++)
+        for (int x = 0; x < kSize; x++)
+            if (IsMesh(Pixel(image, x, y)) && Brightness(Pixel(image, x, y)) > brightest - 60)
+                sum = sum + vec2(float(x), float(y)), nHigh++;
+    m.left /= std::max(nLeft, 1), m.right /= std::max(nRight, 1);
+    m.highlight = sum * (1.f / std::max(nHigh, 1));
+    return m;
 }
 
 PROBE_TEST("bump-mesh", DraggingTheLightMovesTheHighlight) {
-    vec2 from = LightPixel(), to = from + vec2(110, -40);
+    vec2 from = LightPixel(), to = from + vec2(240, 0);  // from the upper left to the upper right
     Image before = Render("bump-mesh", "", kSize, kSize, 1),
           after = Render("bump-mesh", "", kSize, kSize, 1, DragScript(from, to));
     ASSERT_FALSE(before.Empty() || after.Empty());
     EXPECT_TRUE(IsDisk(Pixel(before, int(from.x), int(from.y)))) << "the light's disk is not where expected";
     EXPECT_TRUE(IsDisk(Pixel(after, int(to.x), int(to.y)))) << "the disk did not follow the drag";
-    int nBefore = 0, nAfter = 0;
-    vec2 a = Highlight(before, &nBefore), b = Highlight(after, &nAfter);
-    std::printf("highlight at (%.0f, %.0f) from %d pixels, after the drag (%.0f, %.0f) from %d\n", a.x, a.y,
-                nBefore, b.x, b.y, nAfter);
-    EXPECT_GT(nBefore, 20);
-    EXPECT_GT(nAfter, 20);
-    EXPECT_GT(b.x - a.x, 25) << "the highlight should move right with the light";
-    EXPECT_GT(MeanDifference(before, after), 3);
+    Lighting a = Measure(before), b = Measure(after);
+    std::printf("left / right halves %.0f / %.0f before, %.0f / %.0f after; highlight x %.0f -> %.0f\n",
+                a.left, a.right, b.left, b.right, a.highlight.x, b.highlight.x);
+    EXPECT_GT(a.left, a.right) << "lit from the upper left, the left half should be the brighter";
+    EXPECT_GT(b.right, b.left) << "lit from the upper right, the right half should be the brighter";
+    EXPECT_GT(b.highlight.x, a.highlight.x + 25) << "the highlight should move right with the light";
 }
 
 }  // namespace

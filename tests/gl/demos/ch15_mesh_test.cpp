@@ -47,8 +47,8 @@ double EqualNeighbours(const Image &image, int *count) {
 }
 
 PROBE_TEST("mesh", StlVariantsShowTheSpiderFaceted) {
-    Image ascii = Render("mesh", "stl", kSize, kSize, 1), binary = Render("mesh", "stl-binary", kSize, kSize, 1),
-          cow = Render("mesh", "", kSize, kSize, 1);
+    Image ascii = Render("mesh", "stl", kSize, kSize, 1),
+          binary = Render("mesh", "stl-binary", kSize, kSize, 1), cow = Render("mesh", "", kSize, kSize, 1);
     ASSERT_FALSE(ascii.Empty() || binary.Empty() || cow.Empty());
     EXPECT_LT(MeanDifference(ascii, binary), .5) << "the two files hold the same model";
     EXPECT_GT(MeanDifference(ascii, cow), 5) << "the stl variants should show the spider, not the cow";
