@@ -205,8 +205,8 @@ ABINITIO_DEMO(TexturedTriangle,
                .chapter = 12,
                .section = "12.4",
                .title = "A textured triangle: uv coordinates select the part of the image",
-               .keys = "T: photo / numbered UV test image; drag: rotate; shift-drag or right-drag: move; "
-                       "wheel: dolly; Tab: next variant",
+               .keys = "T: photo / numbered UV test image; N: bump map on / off (bump); drag: rotate; "
+                       "shift-drag or right-drag: move; wheel: dolly; Tab: next variant",
                .variants = {
                    {"changed-uvs", "figure 12-2: uvs {0,1}, {1,1}, {1,0} show the other half, turned"},
                    {"changed-shape", "figure 12-3: the top corner moved; the texture stretches with it"},

@@ -10,7 +10,7 @@
 // texture (texture unit 0, bump map unit 1). The light is the red disk: drag it (the Mover, sec. 11.2)
 // and the relief shows as in figure 15-3.
 // Variants (Tab): plain — the same textured mesh and light without the bump map, for comparison;
-// normals — the bump map itself through the uvs (flat skin (128, 128, 255), the middle of fig. 15-2).
+// normals — the bump map itself through the uvs (flat skin (127, 127, 255), the middle of fig. 15-2).
 // Keys: drag the light's disk: move it; wheel: move the selected light along the view, else dolly;
 // drag elsewhere: rotate, shift-drag: move; D / shift-D: deeper / shallower bumps (depth incline).
 #include <algorithm>
