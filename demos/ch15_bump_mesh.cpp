@@ -15,6 +15,7 @@
 // drag elsewhere: rotate, shift-drag: move; D / shift-D: deeper / shallower bumps (depth incline).
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -216,12 +217,14 @@ private:
         SetTangents(mesh.points, mesh.uvs, mesh.triangles, us, vs);
         size_t nVrts = mesh.points.size(), sizePts = nVrts * sizeof(vec3), sizeTex = nVrts * sizeof(vec2);
         vao.Create();
-        vertices.Create(GL_ARRAY_BUFFER, nullptr, 4 * sizePts + sizeTex);
-        glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(sizePts), mesh.points.data());
-        glBufferSubData(GL_ARRAY_BUFFER, GLintptr(sizePts), GLsizeiptr(sizePts), mesh.normals.data());
-        glBufferSubData(GL_ARRAY_BUFFER, GLintptr(2 * sizePts), GLsizeiptr(sizeTex), mesh.uvs.data());
-        glBufferSubData(GL_ARRAY_BUFFER, GLintptr(2 * sizePts + sizeTex), GLsizeiptr(sizePts), us.data());
-        glBufferSubData(GL_ARRAY_BUFFER, GLintptr(3 * sizePts + sizeTex), GLsizeiptr(sizePts), vs.data());
+        // the five arrays packed as the book's glBufferSubData calls place them, then sent at once
+        std::vector<char> data(4 * sizePts + sizeTex);
+        std::memcpy(data.data(), mesh.points.data(), sizePts);
+        std::memcpy(data.data() + sizePts, mesh.normals.data(), sizePts);
+        std::memcpy(data.data() + 2 * sizePts, mesh.uvs.data(), sizeTex);
+        std::memcpy(data.data() + 2 * sizePts + sizeTex, us.data(), sizePts);
+        std::memcpy(data.data() + 3 * sizePts + sizeTex, vs.data(), sizePts);
+        vertices.Create(GL_ARRAY_BUFFER, data.data(), data.size());
         elements.Create(GL_ELEMENT_ARRAY_BUFFER, mesh.triangles.data(), mesh.triangles.size() * sizeof(int3));
         VertexAttribPointer(program, "point", 3, 0, size_t(0));
         VertexAttribPointer(program, "normal", 3, 0, sizePts);

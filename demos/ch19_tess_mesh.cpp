@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -295,15 +296,16 @@ private:
         SetTangents(mesh.points, mesh.uvs, mesh.triangles, us, vs);
         size_t n = mesh.points.size(), sizePts = n * sizeof(vec3), sizeUvs = n * sizeof(vec2);
         vao.Create();
-        vbo.Create(GL_ARRAY_BUFFER, nullptr, 4 * sizePts + sizeUvs + n * sizeof(float));
         const void *parts[] = {mesh.points.data(), mesh.normals.data(), mesh.uvs.data(),
                                us.data(),          vs.data(),           seamHeights.data()};
         size_t sizes[] = {sizePts, sizePts, sizeUvs, sizePts, sizePts, n * sizeof(float)}, offsets[6], at = 0;
+        std::vector<char> data(4 * sizePts + sizeUvs + n * sizeof(float));  // the arrays one after another
         for (int i = 0; i < 6; i++) {
             offsets[i] = at;
-            glBufferSubData(GL_ARRAY_BUFFER, GLintptr(at), GLsizeiptr(sizes[i]), parts[i]);
+            std::memcpy(data.data() + at, parts[i], sizes[i]);
             at += sizes[i];
         }
+        vbo.Create(GL_ARRAY_BUFFER, data.data(), data.size());
         ebo.Create(GL_ELEMENT_ARRAY_BUFFER, mesh.triangles.data(), mesh.triangles.size() * sizeof(int3));
         VertexAttribPointer(program, "point", 3, 0, offsets[0]);
         VertexAttribPointer(program, "normal", 3, 0, offsets[1]);
