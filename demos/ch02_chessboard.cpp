@@ -2,8 +2,7 @@
 // Eight rows and columns of alternating black and white squares, computed in the pixel shader
 // from gl_FragCoord (no loop); the squares scale with the window. The square at the lower left
 // is black: row and column both even (or both odd) give black.
-// Variants (Tab): checker — bonus 1, upper half black/red; circles — bonus 2, concentric rings;
-// gradient — bonus 3, colour from x+y mapped into [0,1].
+// Keys and variants: see the registration below.
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
 
@@ -70,9 +69,8 @@ ABINITIO_DEMO(Chessboard, {.id = "chessboard",
                            .chapter = 2,
                            .section = "2.4",
                            .title = "Chessboard from gl_FragCoord",
-                           .keys = "Tab: next variant",
                            .variants = {{"checker", "bonus 1: upper half black and red"},
-                                        {"circles", "bonus 2: a circular pattern"},
+                                        {"circles", "bonus 2: a circular pattern of concentric rings"},
                                         {"gradient", "bonus 3: colour from x+y mapped into [0,1]"}}});
 
 }  // namespace

@@ -1,7 +1,8 @@
 // ch02_clear.cpp — Clearing the Screen, version 2 (book section 2.3)
 // The shader version: a vertex buffer of four corners, a vertex shader that passes them on and
 // a pixel shader that colours every pixel green. Core profile has no GL_QUADS, so the square is
-// a triangle fan. Keys: none.
+// a triangle fan.
+// Keys and variants: see the registration below.
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
 

@@ -1,7 +1,7 @@
 // ch02_clear_legacy.cpp — Clearing the Screen, version 1 (book section 2.2, figure 2-4)
 // OpenGL 1: glColor and glBegin(GL_QUADS) fill the window green. Needs a compatibility-profile
 // context, the only demo that does; Init says so clearly when the driver offers none.
-// Keys: none.
+// Keys and variants: see the registration below.
 #include "abinitio/Demo.h"
 
 using namespace abinitio;

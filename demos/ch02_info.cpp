@@ -1,7 +1,8 @@
 // ch02_info.cpp — Exercise part 2: VersionGL (book section 2.4)
 // Shows what the OpenGL driver offers: vendor, renderer, GL and GLSL versions, profile and the
 // limits later chapters depend on (texture size, samples, tessellation level, geometry vertices).
-// `abinitio info` prints the same text. Keys: none.
+// `abinitio info` prints the same text.
+// Keys and variants: see the registration below.
 #include <algorithm>
 
 #include "abinitio/DebugText.h"

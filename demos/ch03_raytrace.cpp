@@ -6,9 +6,7 @@
 // Display). The pixel shader is read from demos/shaders/raytrace.glsl when run from the source tree
 // and rebuilt when that file is saved; a broken edit keeps the last good shader and shows the error
 // in the title.
-// Variants (Tab): mirrors — exercise 1, every sphere reflects, rays bounce up to five times;
-// glass — exercise 2, the middle sphere refracts (index 1.5) and shows the room behind it upside
-// down; bounce — exercise 3, the middle sphere bounces off the floor instead of orbiting.
+// Keys and variants: see the registration below.
 #include <cmath>
 #include <cstdio>
 
@@ -97,15 +95,18 @@ private:
     VertexArray vao;
 };
 
-ABINITIO_DEMO(RayTrace,
-              {.id = "raytrace",
-               .chapter = 3,
-               .section = "3.2",
-               .title = "Ray tracing in the pixel shader",
-               .keys = "Tab: next variant; edit demos/shaders/raytrace.glsl to change the picture",
-               .variants = {{"mirrors", "exercise 1: all spheres reflective, up to five bounces"},
-                            {"glass", "exercise 2: the middle sphere is glass and refracts"},
-                            {"bounce", "exercise 3: the middle sphere bounces instead of orbiting"}},
-               .animates = true});
+ABINITIO_DEMO(
+    RayTrace,
+    {.id = "raytrace",
+     .chapter = 3,
+     .section = "3.2",
+     .title = "Ray tracing in the pixel shader",
+     .keys = "edit demos/shaders/raytrace.glsl to change the picture",
+     .variants =
+         {{"mirrors", "exercise 1: all spheres reflective, up to five bounces"},
+          {"glass",
+           "exercise 2: the middle sphere is glass (index 1.5): the room shows through it upside down"},
+          {"bounce", "exercise 3: the middle sphere bounces instead of orbiting"}},
+     .animates = true});
 
 }  // namespace

@@ -2,9 +2,7 @@
 // A capital F of 10 vertices and 8 triangles (demos/kit/Letter.h), each vertex its own colour,
 // made unit size by SetUnitSize and drawn on white with glDrawElements from an element buffer.
 // Triangle edges meet only at vertices, so the interpolated colours have no seams.
-// Variants (Tab): interleaved — bonus 1, one array of struct Vertex {point, color}, the same
-// picture; alternate — bonus 2, triangles drawn one at a time, the even ones a flat grey and the
-// odd ones colourful.
+// Keys and variants: see the registration below.
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
 #include "kit/Letter.h"
@@ -99,8 +97,9 @@ ABINITIO_DEMO(ColorfulLetter,
                .chapter = 4,
                .section = "4.5",
                .title = "A colorful letter",
-               .keys = "Tab: next variant",
-               .variants = {{"interleaved", "bonus 1: interleaved struct Vertex attributes"},
-                            {"alternate", "bonus 2: alternate triangles flat and colourful"}}});
+               .variants = {
+                   {"interleaved", "bonus 1: one array of struct Vertex {point, color}: the same picture"},
+                   {"alternate",
+                    "bonus 2: triangles drawn one at a time, the even ones flat grey, the odd colourful"}}});
 
 }  // namespace

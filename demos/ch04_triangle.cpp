@@ -2,6 +2,7 @@
 // One triangle, (-.45,-.45) red, (.1,.45) green, (.75,0) blue, on white: the rasterizer
 // interpolates the vertex colours across the interior (sec 4.2), so the centre is a mix of all three.
 // Points and colours lie in one vertex buffer as adjacent arrays (figure 4-6).
+// Keys and variants: see the registration below.
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
 
@@ -62,11 +63,8 @@ private:
     Buffer vertices;
 };
 
-ABINITIO_DEMO(ColorfulTriangle, {.id = "triangle",
-                                 .chapter = 4,
-                                 .section = "4.3",
-                                 .title = "A colorful triangle",
-                                 .keys = "",
-                                 .variants = {}});
+ABINITIO_DEMO(
+    ColorfulTriangle,
+    {.id = "triangle", .chapter = 4, .section = "4.3", .title = "A colorful triangle", .variants = {}});
 
 }  // namespace

@@ -1,12 +1,9 @@
 // ch05_rotate_letter.cpp — Exercise: A Rotating Letter (book section 5.3)
 // The colourful letter of exercise 4.5 on grey, rotated counter-clockwise about its centre by the
 // vertex shader (equation 5.2) through a radAng uniform that grows with elapsed time, 30 deg/s.
-// Keys (bonus 2): A faster (x1.3), D slower (x0.7), R reverse, S reset to 30 deg/s (keeping the
-// direction). Bonus 3: a speed change never makes the angle jump, because the angle reached is
-// kept as the new starting angle from the moment of the key.
-// Variants (Tab): scale — bonus 1, the letter also shrinks and grows over time (x1 at t = 0,
-// x0.5 at 2 s, period 4 s); multi — bonus 4, four smaller letters, each rotating about its own centre, the
-// diagonal pairs in opposite directions.
+// Bonus 2's keys change the speed; bonus 3: a speed change never makes the angle jump, because the
+// angle reached is kept as the new starting angle from the moment of the key.
+// Keys and variants: see the registration below.
 #include <cmath>
 
 #include "abinitio/Demo.h"
@@ -124,14 +121,17 @@ private:
     double degPerSec = defaultDegPerSec, startDeg = 0, startTime = 0;
 };
 
-ABINITIO_DEMO(RotateLetter,
-              {.id = "rotate-letter",
-               .chapter = 5,
-               .section = "5.3",
-               .title = "A rotating letter",
-               .keys = "A: faster, D: slower, R: reverse, S: reset speed; Tab: next variant",
-               .variants = {{"scale", "bonus 1: the letter also scales over time"},
-                            {"multi", "bonus 4: several letters, each rotating about its centre"}},
-               .animates = true});
+ABINITIO_DEMO(
+    RotateLetter,
+    {.id = "rotate-letter",
+     .chapter = 5,
+     .section = "5.3",
+     .title = "A rotating letter",
+     .keys = "A: faster (x1.3), D: slower (x0.7), R: reverse, S: reset to 30 deg/s (same direction)",
+     .variants = {{"scale",
+                   "bonus 1: the letter also shrinks and grows (x1 at t = 0, x0.5 at 2 s, period 4 s)"},
+                  {"multi",
+                   "bonus 4: four letters, each about its own centre, diagonal pairs turning opposite ways"}},
+     .animates = true});
 
 }  // namespace

@@ -5,10 +5,10 @@
 // ratio comes from that half, so the cube keeps its shape whatever the window's size (sec. 7.5).
 // It starts turned by RotateY(-30)*RotateX(15) so three faces show; a drag of (+100, +50) pixels
 // brings it back to face the eye squarely.
-// Keys: F / shift-F widen / narrow the field of view (5 to 150 degrees); S / shift-S stretch /
-// unstretch the cube along its z axis (bonus 1). Mouse: drag rotates, shift-drag moves, wheel
-// dollies as the book's code does: forward (spin > 0) pushes the cube away, back brings it nearer.
+// S stretches the cube along its z axis (bonus 1). The wheel dollies as the book's code does:
+// forward (spin > 0) pushes the cube away, back brings it nearer.
 // Differs from the book: no glLineWidth(5) in the core profile, so each face's loop is Draw.h's Lines.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 
@@ -150,6 +150,6 @@ ABINITIO_DEMO(CubePersp,
                .section = "7.6",
                .title = "Cube in perspective: solid and outlined",
                .keys = "drag: rotate; shift-drag: move; wheel: dolly; F / shift-F: wider / narrower "
-                       "field of view; S / shift-S: stretch / unstretch in z"});
+                       "field of view (5 to 150 degrees); S / shift-S: stretch / unstretch in z"});
 
 }  // namespace

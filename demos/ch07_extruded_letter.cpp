@@ -6,7 +6,7 @@
 // vertices with the wall's outward normal, and every surface is shaded by how squarely it faces a
 // light above and to the right of the eye, so walls at different angles take different shades and
 // the depth reads in perspective. It starts turned so the sides show.
-// Mouse: drag rotates (about Y and X, .3 degree per pixel), shift-drag moves, wheel dollies.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -166,10 +166,11 @@ private:
     bool dragging = false;
 };
 
-ABINITIO_DEMO(ExtrudedLetter, {.id = "extruded-letter",
-                               .chapter = 7,
-                               .section = "7.6",
-                               .title = "Bonus 2: the letter extruded into 3D",
-                               .keys = "drag: rotate; shift-drag: move; wheel: dolly"});
+ABINITIO_DEMO(ExtrudedLetter,
+              {.id = "extruded-letter",
+               .chapter = 7,
+               .section = "7.6",
+               .title = "Bonus 2: the letter extruded into 3D",
+               .keys = "drag: rotate (about Y and X, .3 degree per pixel); shift-drag: move; wheel: dolly"});
 
 }  // namespace

@@ -6,8 +6,7 @@
 // (the book's Camera(winWidth/2, winHeight, ...)), so its aspect ratio and arcball fit one
 // viewport; a drag in either half works the same.
 // It starts with the rotation (15, -30, 0) of cube-persp's starting view, so the two match.
-// Keys: F / shift-F widen / narrow the field of view (5 to 150 degrees); S / shift-S stretch /
-// unstretch the cube along its z axis.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 
@@ -132,12 +131,13 @@ private:
     float xOffset = 0;  // left edge of the viewport the current drag started in
 };
 
-ABINITIO_DEMO(CubeCamera, {.id = "cube-camera",
-                           .chapter = 8,
-                           .section = "8.3",
-                           .title = "Perspective cube through the Camera class",
-                           .keys = "drag: rotate (arcball, level horizon); shift-drag: move; wheel: dolly; "
-                                   "shift-wheel: roll; F / shift-F: wider / narrower field of view; "
-                                   "S / shift-S: stretch / unstretch in z"});
+ABINITIO_DEMO(CubeCamera,
+              {.id = "cube-camera",
+               .chapter = 8,
+               .section = "8.3",
+               .title = "Perspective cube through the Camera class",
+               .keys = "drag: rotate (arcball, level horizon); shift-drag: move; wheel: dolly; "
+                       "shift-wheel: roll; F / shift-F: wider / narrower field of view (5 to 150 degrees); "
+                       "S / shift-S: stretch / unstretch in z"});
 
 }  // namespace

@@ -5,12 +5,9 @@
 // 9-1 (ambient + two-sided diffuse abs(N.L) + "specular" d^50) with an infinite light (the
 // direction lightVec), so each corner's colour is scaled by its face's one intensity.
 // Both go through the Camera (sec. 8.3), which starts with cube-persp's view.
-// Variants (Tab), both bonus 2 (figure 9-6), the right cube changed: flat — flat-shaded with the
-// `flat` qualifier: each face takes one corner's colour (its first corner that is not black) times
-// its light, so each face is one colour; one-colour — the faceted cube in one colour (white), one
-// uniform shade per face.
-// Mouse: drag rotates, shift-drag moves, wheel dollies. Keys: F / shift-F field of view,
-// S / shift-S stretch / unstretch in z (normals then need the inverse transpose, sec. 9.2).
+// In the flat variant (`flat` qualifier) each face takes one corner's colour, its first corner that
+// is not black. Stretching in z (S) makes the normals need the inverse transpose (sec. 9.2).
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -190,8 +187,9 @@ ABINITIO_DEMO(FacetedCube,
                .section = "9.2",
                .title = "Faceted shading: colourful cube and faceted cube",
                .keys = "drag: rotate; shift-drag: move; wheel: dolly; F / shift-F: field of view; "
-                       "S / shift-S: stretch / unstretch in z; Tab: variants",
-               .variants = {{"flat", "bonus 2: the right cube flat-shaded, one colour per face"},
-                            {"one-colour", "bonus 2: the right cube faceted in one colour"}}});
+                       "S / shift-S: stretch / unstretch in z",
+               .variants = {{"flat", "bonus 2 (figure 9-6): the right cube flat-shaded, one colour per face"},
+                            {"one-colour",
+                             "bonus 2 (figure 9-6): the right cube faceted in white, one shade per face"}}});
 
 }  // namespace

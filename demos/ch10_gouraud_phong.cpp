@@ -4,7 +4,7 @@
 // shading — Phong's lighting evaluated per vertex in the vertex shader and the colour interpolated,
 // so the highlight is dim and polygonal (it falls between vertices). Right: Phong shading — the normal
 // interpolated and re-unitized per pixel, so the highlight is round and bright.
-// Keys: drag in either half rotates both spheres, wheel dollies; K: sharper highlight, shift-K: broader.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -175,11 +175,12 @@ private:
     }
 };
 
-ABINITIO_DEMO(GouraudPhong, {.id = "gouraud-phong",
-                             .chapter = 10,
-                             .section = "10.1",
-                             .title = "Gouraud (left) vs Phong (right) shading, figure 10-5",
-                             .keys = "drag: rotate both spheres; wheel: dolly; K: sharper highlight, "
-                                     "shift-K: broader"});
+ABINITIO_DEMO(GouraudPhong,
+              {.id = "gouraud-phong",
+               .chapter = 10,
+               .section = "10.1",
+               .title = "Gouraud (left) vs Phong (right) shading, figure 10-5",
+               .keys = "drag in either half: rotate both spheres; wheel: dolly; K: sharper highlight, "
+                       "shift-K: broader"});
 
 }  // namespace

@@ -4,10 +4,9 @@
 // average of the surrounding triangle normals; the rasterizer interpolates them and the pixel shader
 // evaluates Phong lighting I = a + d(L.N) + s(R.E)^k (Phong shading) for a local light given in eye
 // space, two-sided, in a skin colour. The Camera starts with a slight 3/4 turn so the relief reads.
-// Variants (Tab): creases — the challenging bonus: the upper-lip line and the nose sides are split
-// (SplitCreases) before the normals are computed, so they shade sharply; duplicated-midline — the
-// mistake of figure 10-10: the mid-line vertices are duplicated by the reflection, leaving a crease.
-// Keys: drag rotates, shift-drag or right-drag moves, wheel dollies; L moves the light.
+// The creases variant splits the upper-lip line and the nose sides (SplitCreases) before the
+// normals are computed, so they shade sharply.
+// Keys and variants: see the registration below.
 #include <iterator>
 #include <string>
 #include <vector>
@@ -162,8 +161,7 @@ ABINITIO_DEMO(SmoothFace,
                .chapter = 10,
                .section = "10.2",
                .title = "A smooth-shaded face: Phong lighting and Phong shading",
-               .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; L: move the light; "
-                       "Tab: next variant",
+               .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; L: move the light",
                .variants = {
                    {"creases", "challenging bonus: sharp creases along the upper lip and nose sides"},
                    {"duplicated-midline",

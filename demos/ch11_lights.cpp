@@ -6,13 +6,9 @@
 // to the view; a mouse-down anywhere else goes to the Camera. The picked light stays selected (a
 // ring marks it) so the wheel moves it along the line of sight (toward the eye, or away with a
 // negative spin); with no light selected the wheel dollies the camera.
-// Variants (Tab): colored — the bonus "Multiple Lights": red, green and blue lights, each drawn in its
-// colour and each draggable, summed in the pixel shader; normals — sec 11.3: surface normals drawn
-// as arrows (ArrowV: 3-D, depth-tested lines with a 2-D-looking head) at the sphere's vertices;
-// magnifier — sec 11.4: the Magnifier shows a window of pixels (on the sphere's lit silhouette at
-// first) enlarged as squares in the lower left; drag its yellow source outline to move it.
-// Keys: drag the light (or the magnifier's source window), else drag rotates and shift-drag or
-// right-drag moves; wheel: moves the selected light, else dollies; M toggles the magnifier.
+// ArrowV (sec 11.3) draws 3-D, depth-tested lines with a 2-D-looking head; the Magnifier (sec 11.4)
+// starts on the sphere's lit silhouette and enlarges its window as squares in the lower left.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -262,15 +258,18 @@ private:
     }
 };
 
-ABINITIO_DEMO(Lights, {.id = "lights",
-                       .chapter = 11,
-                       .section = "11.5",
-                       .title = "Lights! Action!: dragging lights with the Mover",
-                       .keys = "drag a light's disk: move it in the view plane; wheel: move the selected "
-                               "light along the view (else dolly); drag elsewhere: rotate, shift-drag or "
-                               "right-drag: move; M: magnifier (drag its source window); Tab: next variant",
-                       .variants = {{"colored", "bonus: red, green and blue lights, each draggable"},
-                                    {"normals", "sec 11.3: surface normals drawn as arrows (ArrowV)"},
-                                    {"magnifier", "sec 11.4: the Magnifier shows enlarged pixels"}}});
+ABINITIO_DEMO(
+    Lights,
+    {.id = "lights",
+     .chapter = 11,
+     .section = "11.5",
+     .title = "Lights! Action!: dragging lights with the Mover",
+     .keys = "drag a light's disk: move it in the view plane; wheel: move the selected "
+             "light along the view (else dolly); drag elsewhere: rotate, shift-drag or "
+             "right-drag: move; M: magnifier (drag its source window)",
+     .variants = {
+         {"colored", "bonus \"Multiple Lights\": red, green and blue lights, each draggable, summed"},
+         {"normals", "sec 11.3: surface normals drawn as arrows (ArrowV) at the vertices"},
+         {"magnifier", "sec 11.4: the Magnifier shows enlarged pixels; drag its yellow source outline"}}});
 
 }  // namespace

@@ -5,8 +5,7 @@
 //     for (int n = 0; n < nPoints; n++) Number(points[n], camera.fullview, n, vec3(1, 0, 0), 12);
 // i.e. in red at 12 pixels, with the number's baseline starting at the vertex's projection. Number
 // draws from a texture of glyphs (Text.h's one atlas, ch. 17) rather than the book's image of digits.
-// Variant (Tab): cube — the 8 corners of the cube of chapters 7-9 (demos/kit/Cube.h) numbered 0-7.
-// Keys: drag rotates, shift-drag moves, wheel dollies.
+// Keys and variants: see the registration below.
 #include <iterator>
 #include <set>
 #include <string>
@@ -91,12 +90,11 @@ private:
     void AddEdge(int a, int b) { edges.insert(a < b ? std::make_pair(a, b) : std::make_pair(b, a)); }
 };
 
-ABINITIO_DEMO(Numbers,
-              {.id = "numbers",
-               .chapter = 12,
-               .section = "12.7",
-               .title = "Vertex indices drawn as numbers",
-               .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; Tab: next variant",
-               .variants = {{"cube", "the cube's 8 corners numbered 0-7 (demos/kit/Cube.h)"}}});
+ABINITIO_DEMO(Numbers, {.id = "numbers",
+                        .chapter = 12,
+                        .section = "12.7",
+                        .title = "Vertex indices drawn as numbers",
+                        .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly",
+                        .variants = {{"cube", "the cube's 8 corners numbered 0-7 (demos/kit/Cube.h)"}}});
 
 }  // namespace

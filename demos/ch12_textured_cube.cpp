@@ -4,10 +4,8 @@
 // from a light gets no light from it. Three local lights fixed in eye space — red, green and blue —
 // compensate for the dimmer one-sided shading; each adds white diffuse light and a specular highlight
 // in its own colour. The lights are shown as small disks of their colour.
-// Variants (Tab): highlights — the coloured highlights on a white cube, no texture (figure 12-8 left);
-// texture — texture and diffuse light only, no highlights (figure 12-8 middle). The default has both
-// (figure 12-8 right).
-// Keys: drag rotates, shift-drag moves, wheel dollies.
+// The default has both texture and highlights (figure 12-8 right).
+// Keys and variants: see the registration below.
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -164,7 +162,7 @@ ABINITIO_DEMO(TexturedCube,
                .chapter = 12,
                .section = "12.4",
                .title = "A textured cube with coloured highlights from three lights",
-               .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; Tab: next variant",
+               .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly",
                .variants = {
                    {"highlights", "figure 12-8 left: coloured highlights on a white cube, no texture"},
                    {"texture", "figure 12-8 middle: texture and diffuse light, no highlights"}}});

@@ -5,13 +5,9 @@
 // face covers the 0-1 square of the image. The vertex shader transforms uv by the uniform
 // textureTransform = Translate(dx, dy, 0) * Scale(s) (identity by default: dx = dy = 0, s = 1), which
 // aligns the image with the mesh; the pixel shader lights the texel with Phong shading (sec. 10.1).
-// The image is a photo (assets/textures/chelsea.png, a cat: the book uses a person's face); T switches
-// to the numbered UV test image, and U turns lighting off so only the texel shows (for checking the
-// alignment).
-// Variant (Tab): one-sided — texture only on the side whose normal faces the eye; the back is plain
-// skin colour (sec. 12.4 "One-Sided Texture"). B turns the face around to show its back.
-// Keys: X / shift-X move the texture +/-.05 in u, Y / shift-Y in v; S / shift-S scale it by 1.1 / 1/1.1
-// (about uv = 0); R resets; drag rotates, shift-drag moves, wheel dollies.
+// The image is a photo (assets/textures/chelsea.png, a cat: the book uses a person's face); the
+// numbered UV test image and lighting off (only the texel shows) are for checking the alignment.
+// Keys and variants: see the registration below.
 #include <string>
 #include <vector>
 
@@ -183,9 +179,12 @@ ABINITIO_DEMO(TexturedFace,
                .chapter = 12,
                .section = "12.5",
                .title = "A texture-mapped face: uvs from x, y and a textureTransform",
-               .keys = "X/shift-X, Y/shift-Y: move the texture; S/shift-S: scale it; R: reset; T: photo / "
+               .keys = "X/shift-X, Y/shift-Y: move the texture +/-.05 in u, v; S/shift-S: scale it by 1.1, "
+                       "1/1.1; R: reset; T: photo / "
                        "UV test image; U: lighting on/off; B: turn the face around; drag: rotate; "
-                       "shift-drag: move; wheel: dolly; Tab: next variant",
-               .variants = {{"one-sided", "texture on the front only; the back is plain (sec. 12.4)"}}});
+                       "shift-drag: move; wheel: dolly",
+               .variants = {
+                   {"one-sided",
+                    "sec. 12.4: texture only where the normal faces the eye; the back is plain skin (B)"}}});
 
 }  // namespace

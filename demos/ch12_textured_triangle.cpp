@@ -5,12 +5,9 @@
 // interpolates it, and the pixel shader looks the texel up (sampler2D textureImage on texture unit 0)
 // and multiplies it by the shading intensity of sec. 9.2 (a light near the eye, so head on the
 // texture shows at full strength). The image is a photo (assets/textures/chelsea.png; the book uses
-// parrots); T switches to a numbered UV test image (assets/textures/uvtest.png) that shows which
-// corner of the texture lands where.
-// Variants (Tab): changed-uvs — figure 12-2: the same triangle with uvs {0,1}, {1,1}, {1,0}, so the
-// lower-right half of the image covers it, turned a quarter; changed-shape — figure 12-3: the top
-// corner moved right with the same uvs, so the texture stretches and shears with the triangle.
-// Keys: T photo / UV test image; drag rotates, shift-drag moves, wheel dollies.
+// parrots), or a numbered UV test image (assets/textures/uvtest.png) that shows which corner of the
+// texture lands where.
+// Keys and variants: see the registration below.
 #include <string>
 
 #include "abinitio/Camera.h"
@@ -133,7 +130,7 @@ ABINITIO_DEMO(TexturedTriangle,
                .section = "12.4",
                .title = "A textured triangle: uv coordinates select the part of the image",
                .keys = "T: photo / numbered UV test image; drag: rotate; shift-drag or right-drag: move; "
-                       "wheel: dolly; Tab: next variant",
+                       "wheel: dolly",
                .variants = {
                    {"changed-uvs", "figure 12-2: uvs {0,1}, {1,1}, {1,0} show the other half, turned"},
                    {"changed-shape", "figure 12-3: the top corner moved; the texture stretches with it"}}});

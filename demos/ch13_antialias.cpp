@@ -7,18 +7,16 @@
 // multisampled, which would hide the difference) and copied to the screen pixel for pixel. Below each
 // half a Magnifier (sec 11.4) shows the same window of the letter's stem edge enlarged: blocks of
 // two values at left, graded blends at right.
-// Variant lines: exercise B — the wire cube of chapter 7 drawn with one-pixel GL_LINES, aliased at
-// left; at right coverage-blended (sec 13.3: GL_LINE_SMOOTH with GL_BLEND and SRC_ALPHA,
-// ONE_MINUS_SRC_ALPHA, multisampling off), or super-sampled instead (key S), magnified as above.
-// Variant mipmap: exercise C — an oblique checkerboard floor receding to the horizon, in three
+// Exercise B: the wire cube of chapter 7 drawn with one-pixel GL_LINES, aliased at left; at right
+// coverage-blended (sec 13.3: GL_LINE_SMOOTH with GL_BLEND and SRC_ALPHA, ONE_MINUS_SRC_ALPHA,
+// multisampling off), or super-sampled instead, magnified as above.
+// Exercise C: an oblique checkerboard floor receding to the horizon, in three
 // panels: GL_NEAREST (a single texel per pixel: moire and scintillation far away, sec 13.4),
 // GL_LINEAR (bilinear: smoother near, still aliased far) and GL_LINEAR_MIPMAP_LINEAR (sec 13.7:
 // far squares blur to an even grey). One texture with glGenerateMipmap, three sampler objects.
-// The floor slides toward the viewer with time, since aliasing shows most in motion. F shows one
-// filter full-window instead (cycling nearest, linear, mipmapped, side by side).
-// Keys: 1, 2, 4, 8: sub-pixels requested; S (lines): smooth lines or super-sampling at right;
-// M: magnifiers on/off; drag a magnifier's yellow source window to move both; wheel: turn the
-// letter or cube; F (mipmap): one filter full-window.
+// The floor slides toward the viewer with time, since aliasing shows most in motion; one filter can
+// fill the window instead (cycling nearest, linear, mipmapped, side by side).
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -484,17 +482,18 @@ private:
     }
 };
 
-ABINITIO_DEMO(Antialias,
-              {.id = "antialias",
-               .chapter = 13,
-               .section = "13.2",
-               .title = "Anti-aliasing: super-sampling, smooth lines, mipmaps",
-               .keys = "1/2/4/8: sub-pixels requested (clamped to GL_MAX_SAMPLES); M: magnifiers; "
-                       "drag a magnifier's source window; wheel: turn the letter or cube; "
-                       "S (lines): smooth lines or super-sampling at right; F (mipmap): one "
-                       "filter full-window; Tab: next variant",
-               .variants = {{"lines", "sec 13.3: aliased vs coverage-blended (GL_LINE_SMOOTH) lines"},
-                            {"mipmap", "sec 13.4-13.7: nearest, linear and mipmapped texture"}},
-               .animates = true});
+ABINITIO_DEMO(
+    Antialias,
+    {.id = "antialias",
+     .chapter = 13,
+     .section = "13.2",
+     .title = "Anti-aliasing: super-sampling, smooth lines, mipmaps",
+     .keys = "1/2/4/8: sub-pixels requested (clamped to GL_MAX_SAMPLES); M: magnifiers; "
+             "drag a magnifier's yellow source window (moves both); wheel: turn the letter or cube; "
+             "S (lines): smooth lines or super-sampling at right; F (mipmap): one "
+             "filter full-window",
+     .variants = {{"lines", "exercise B, sec 13.3: aliased vs coverage-blended (GL_LINE_SMOOTH) lines"},
+                  {"mipmap", "exercise C, sec 13.4-13.7: nearest, linear and mipmapped texture"}},
+     .animates = true});
 
 }  // namespace

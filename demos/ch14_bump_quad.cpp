@@ -6,12 +6,9 @@
 // U, V, N (sec 14.4's TransformToLocal; U and V per vertex from the points and uvs as sec 14.2-14.3
 // compute them, via SetTangents) and Phong-shades with it. The quad has no more vertices than a flat
 // one: only its shading shows the waves, which face the light on one side and turn away on the other.
-// The light is a point light drawn as a red Disk; drag the disk to move it (the Mover, sec 11.2), as
-// in the exercise of sec 11.5, and the lit slopes of the waves follow it.
-// Variants (Tab): flat — the same quad and light with the unperturbed normal N (no bump map);
-// normals — the normal map itself as colour (the middle of figure 14-4): flat parts (128, 128, 255).
-// Keys: drag the light's disk: move it; wheel: move the selected light along the view, else dolly;
-// drag elsewhere: rotate, shift-drag: move; D / shift-D: deepen / flatten the bumps (depth incline).
+// The light is a point light drawn as a red Disk, moved by the Mover (sec 11.2) as in the exercise
+// of sec 11.5, and the lit slopes of the waves follow it.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -232,14 +229,18 @@ private:
     }
 };
 
-ABINITIO_DEMO(BumpQuad, {.id = "bump-quad",
-                         .chapter = 14,
-                         .section = "14.5",
-                         .title = "Bump-mapped quad: height map to normal map, lit by a movable light",
-                         .keys = "drag the light's disk: move it; wheel: move the selected light along the "
-                                 "view (else dolly); drag elsewhere: rotate, shift-drag: move; D / shift-D: "
-                                 "deeper / shallower bumps; Tab: next variant",
-                         .variants = {{"flat", "the same quad without the bump map (normal N only)"},
-                                      {"normals", "the normal map shown as colour (RGB = (n+1)/2)"}}});
+ABINITIO_DEMO(
+    BumpQuad,
+    {.id = "bump-quad",
+     .chapter = 14,
+     .section = "14.5",
+     .title = "Bump-mapped quad: height map to normal map, lit by a movable light",
+     .keys = "drag the light's disk: move it; wheel: move the selected light along the "
+             "view (else dolly); drag elsewhere: rotate, shift-drag: move; D / shift-D: "
+             "deeper / shallower bumps (the depth incline)",
+     .variants = {
+         {"flat", "the same quad without the bump map (normal N only)"},
+         {"normals",
+          "the normal map as colour (figure 14-4 middle; RGB = (n+1)/2, flat is (128, 128, 255))"}}});
 
 }  // namespace

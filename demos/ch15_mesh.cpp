@@ -4,13 +4,10 @@
 // fitted into +/-1 and Phong shaded in eye space with normals through the normal matrix. The corner
 // shows the Euler characteristic V-E+F and the genus computed from the mesh (sec 15.4): 2 and 0 for
 // this closed, sphere-like surface.
-// Variants (Tab): faceted — sec 15.3: the normal comes from dFdx/dFdy of the eye-space position, so
-// the same shared vertices shade flat per triangle; textured — exercise 15.5: the cow's texture
-// through the file's uvs, modulated by the lighting; culled — sec 15.4: the near half is cut away by a
-// cleaving plane and back faces are culled, so the inside of the far half (all back faces) vanishes
-// and the background shows through the cut (C turns culling off to see the inside).
-// Keys: drag rotates, shift-drag or right-drag moves, wheel dollies; F faceted, T texture,
-// C culling, X the cleaving plane.
+// The faceted normal comes from dFdx/dFdy of the eye-space position (sec 15.3), so the same shared
+// vertices shade flat per triangle; the culled variant cuts away the near half with a cleaving plane
+// (sec 15.4), and the far half's inside, all back faces, vanishes.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <string>
 
@@ -98,7 +95,7 @@ ABINITIO_DEMO(MeshViewer,
                .section = "15.1",
                .title = "Mesh from file: OBJ mesh, faceted vs smooth, texture, back-face culling",
                .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; F: faceted; T: texture; "
-                       "C: back-face culling; X: cleaving plane; Tab: next variant",
+                       "C: back-face culling; X: cleaving plane",
                .variants = {
                    {"faceted", "sec 15.3: flat shading from dFdx/dFdy, no duplicated vertices"},
                    {"textured", "exercise 15.5: the texture through the mesh's uvs"},

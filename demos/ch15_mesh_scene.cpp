@@ -10,8 +10,7 @@
 // ctrl-S saves the scene and ctrl-L loads it. The scene file ($ABINITIO_SCENE, else ./abinitio.scene;
 // format in SceneFile.h) is written to a temporary file and renamed over, so it is never half-written;
 // a missing or malformed scene is reported by file and line and the current scene stays as it was.
-// Keys: click: pick; drag a mesh: move it; drag elsewhere: rotate the camera (shift or right: pan);
-// wheel: dolly; O: add a mesh; T: texture; Delete/X: delete; L: list; ctrl-S: save; ctrl-L: load.
+// Keys and variants: see the registration below.
 #include <GLFW/glfw3.h>
 
 #include <algorithm>

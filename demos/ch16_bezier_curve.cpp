@@ -3,12 +3,10 @@
 // (in the plane through the point perpendicular to the view), its control polygon dashed, the curve
 // itself one LineStrip of 100 segments (sec 16.7), and, bonus 1, a dot moving from one end to the
 // other and back over time: t = (1 - cos(pi time / 2)) / 2, one way in 2 s. Draws only through Draw.h.
-// Variants (Tab): c2 — bonus 2: two curves sharing a joint, kept C2 (3rd, 4th, 5th points collinear,
-// the 4th midway, and equal acceleration) while any point is dragged (JoinC2, sec 16.6);
-// frenet — the Frenet frame at the dot (tangent orange, normal green, binormal purple, sec 16.3) and
-// the curvature vector (cyan, 1/r, scaled by 0.3) with its osculating circle (grey, sec 16.2).
-// Keys: drag a control point to move it; drag elsewhere rotates, shift-drag moves, wheel dollies;
-// R restores the initial control points.
+// C2 at the joint (JoinC2, sec 16.6): the 3rd, 4th and 5th points collinear, the 4th midway, equal
+// acceleration. The Frenet frame (sec 16.3): tangent orange, normal green, binormal purple; the
+// curvature vector cyan (1/r, scaled by 0.3) with its osculating circle grey (sec 16.2).
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -173,7 +171,7 @@ ABINITIO_DEMO(BezierCurve,
                .section = "16.8",
                .title = "et Maintenant, Bézier! A curve from four draggable control points",
                .keys = "drag a control point: move it (in the plane facing you); drag elsewhere: rotate; "
-                       "shift-drag: move; wheel: dolly; R: reset the points; Tab: next variant",
+                       "shift-drag: move; wheel: dolly; R: reset the points",
                .variants = {{"c2", "bonus 2: two curves kept C2 at their joint while any point is dragged"},
                             {"frenet", "the Frenet frame and the curvature vector at the moving dot"}},
                .animates = true});

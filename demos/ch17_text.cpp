@@ -2,14 +2,12 @@
 // Default: lines of text at pixel positions in several sizes of both shipped fonts (Open Sans and the
 // monospace Hack, sec 17.2 and exercise part 1), and a rotating wire cube whose corners are labelled
 // by text anchored at their 3-D points (the second routine of sec 17.3).
-// Variants (Tab): spiral — sec 17.3's spiral: every glyph corner is warped onto a spiral, which
-// changes position, scale and orientation (figure 17-2); curve — exercise part 2 with its bonus:
-// text laid along a Bézier curve with an inflection, character by character, each under the matrix
-// fullview * frame(t) at equal arc-length steps; the frame's up-axis is kept on the viewer's side
-// of the curve's plane (UprightFrame), so no character flips at the inflection; curve-frenet — the
-// same with the book's v, n, b frame (normal toward the centre of curvature): past the inflection
-// the characters flip to the other side of the curve, which is what the bonus asks about.
-// Keys (curve variants): drag a control point to reshape the curve; R resets it.
+// The spiral (sec 17.3, figure 17-2) warps every glyph corner, changing position, scale and
+// orientation. Along the curve (exercise part 2) each character is drawn under fullview * frame(t) at
+// equal arc-length steps, the frame's up-axis kept on the viewer's side of the curve's plane
+// (UprightFrame); the book's v, n, b frame (normal toward the centre of curvature) instead flips the
+// characters past the inflection, which is what the bonus asks about.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -200,7 +198,7 @@ ABINITIO_DEMO(TextSizes,
                .section = "17.4",
                .title = "Text: pixel positions, 3-D anchors, a spiral, and text along a Bézier curve",
                .keys = "drag: rotate (curve variants: drag a control point to move it); shift-drag: move; "
-                       "wheel: dolly; R: reset; Tab: next variant",
+                       "wheel: dolly; R: reset",
                .variants = {{"spiral", "sec 17.3: text warped onto a spiral (figure 17-2)"},
                             {"curve", "exercise: text along a Bézier curve; no flip at the inflection"},
                             {"curve-frenet",

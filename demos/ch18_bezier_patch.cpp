@@ -5,12 +5,7 @@
 // buffer is written through glMapBuffer, as the exercise asks, whenever a point moves (never from
 // Display). Points come from the control points by de Casteljau (sec. 18.2); the title bar shows the
 // largest difference from the coefficient-matrix evaluation C = M B M (sec. 18.6), which should be ~1e-7.
-// Variants (Tab): lines — the same quads as line loops (the book's GL_LINE_LOOP drawing);
-// subdivide — the patch split into 4 sub-patches from 49 points (sec. 18.5), each in its own colour,
-// with the 7 x 7 control mesh; teapot — Newell's 32 teapot patches (sec. 18.3) read from
-// assets/patches/teapot.bpt and tessellated the same way.
-// Keys: drag a control point to move it; drag elsewhere rotates, shift-drag moves, wheel dollies;
-// + / - : finer / coarser tessellation; R restores the initial control points and view.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -189,16 +184,16 @@ private:
     }
 };
 
-ABINITIO_DEMO(
-    PatchSubdivision,
-    {.id = "bezier-patch",
-     .chapter = 18,
-     .section = "18.7",
-     .title = "Bezier patch: 16 draggable control points, shaded quads, control mesh",
-     .keys = "drag a control point: move it (in the plane facing you); drag elsewhere: rotate; "
-             "shift-drag: move; wheel: dolly; + / -: finer / coarser quads; R: reset; Tab: next variant",
-     .variants = {{"lines", "the quads drawn as line loops instead of shaded"},
-                  {"subdivide", "subdivision into 4 sub-patches (49 control points), one colour each"},
-                  {"teapot", "the Utah teapot: Newell's 32 patches from assets/patches/teapot.bpt"}}});
+ABINITIO_DEMO(PatchSubdivision,
+              {.id = "bezier-patch",
+               .chapter = 18,
+               .section = "18.7",
+               .title = "Bezier patch: 16 draggable control points, shaded quads, control mesh",
+               .keys = "drag a control point: move it (in the plane facing you); drag elsewhere: rotate; "
+                       "shift-drag: move; wheel: dolly; + / -: finer / coarser quads; R: reset",
+               .variants = {
+                   {"lines", "the quads drawn as line loops (the book's GL_LINE_LOOP) instead of shaded"},
+                   {"subdivide", "sec. 18.5: 4 sub-patches from 49 points (the 7 x 7 mesh), one colour each"},
+                   {"teapot", "sec. 18.3: Newell's 32 teapot patches (assets/patches/teapot.bpt)"}}});
 
 }  // namespace

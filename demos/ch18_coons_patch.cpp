@@ -4,8 +4,7 @@
 // shaded, is the sum of the two ruled surfaces between opposite boundaries minus the bilinear surface
 // of the corners, so it interpolates all four curves; unlike a Bézier patch it has no interior control
 // points. Its quads are written to the vertex buffer through glMapBuffer whenever a point moves.
-// Keys: drag a control point to move it; drag elsewhere rotates, shift-drag moves, wheel dollies;
-// R restores the initial curves and view.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <vector>
 

@@ -6,13 +6,9 @@
 // boundary control points, so they agree on the shared edge's level and no crack opens. The triangles
 // are drawn as lines over the shading; dollying away (wheel) makes them fewer and the title bar shows
 // the count (a GL_PRIMITIVES_GENERATED query) and the levels' range.
-// Variants (Tab): far — the same teapot farther away: smaller on the screen, far fewer triangles; fixed — no
-// control shader, every patch at level 16 whatever its size (the count never changes); subquads — sec 19.5:
-// one patch drawn as n x n sub-quads (uvOffset, uvScale), each at level 32 and tinted in a checkerboard, so 3
-// x 3 sub-quads give 96 x 96 quads, beyond the GL_MAX_TESS_GEN_LEVEL of one patch (64); magnifier — the LOD
-// teapot with the Magnifier (sec 11.4) enlarging a window of pixels (drag it) to show the triangle density.
-// Keys: drag rotates (or moves the magnifier's window), shift-drag moves, wheel dollies;
-// + / - : finer / coarser (pixels per level, or sub-quads per side in subquads).
+// Sub-quads (sec 19.5) are drawn with uvOffset and uvScale, each at level 32 and tinted in a
+// checkerboard, to go beyond one patch's GL_MAX_TESS_GEN_LEVEL.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -164,7 +160,7 @@ ABINITIO_DEMO(
      .section = "19.6",
      .title = "Bezier level of detail: tessellation set from screen size; sub-quads beyond the max level",
      .keys = "drag: rotate (or move the magnifier window); shift-drag: move; wheel: dolly; "
-             "+ / -: finer / coarser; Tab: next variant",
+             "+ / -: finer / coarser (pixels per level; sub-quads per side in subquads)",
      .variants = {{"far", "the teapot farther away: fewer triangles"},
                   {"fixed", "no control shader: every patch at level 16"},
                   {"subquads", "one patch as 3 x 3 sub-quads at level 32 (96 per side, beyond the max 64)"},

@@ -4,9 +4,7 @@
 // primitive; the tessellation evaluation shader computes every point and normal (sec 19.3). Where a
 // patch boundary collapses to a point (the lid's knob, the bottom) the shader takes the normal a step
 // inside the patch, so the shading has no black spot there. The title bar shows the triangles made.
-// Variants (Tab): lines — the generated triangles (level 8) drawn as lines over the shading; patches — each
-// of the 32 patches in its own colour, to see how the teapot is pieced together. Keys: drag rotates,
-// shift-drag moves, wheel dollies; + / - : tessellation level up / down (2..64).
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -101,8 +99,8 @@ ABINITIO_DEMO(
      .chapter = 19,
      .section = "19.3",
      .title = "Utah teapot: 32 Bezier patches tessellated on the GPU",
-     .keys = "drag: rotate; shift-drag: move; wheel: dolly; + / -: tessellation level; Tab: next variant",
-     .variants = {{"lines", "the generated triangles drawn as lines over the shading"},
+     .keys = "drag: rotate; shift-drag: move; wheel: dolly; + / -: tessellation level up / down (2..64)",
+     .variants = {{"lines", "the generated triangles (level 8) drawn as lines over the shading"},
                   {"patches", "each of the 32 patches in its own colour"}}});
 
 }  // namespace

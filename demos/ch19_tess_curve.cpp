@@ -5,8 +5,7 @@
 // book. The control polygon is drawn in grey and the control points as red disks, which the mouse
 // drags (MouseOver and the Mover, sec. 11.1-11.2) in the plane facing the view. The title bar shows
 // res and the segments GL_PRIMITIVES_GENERATED counted.
-// Keys: - and = lower and raise res (shift: halve, double; 1..64); drag a control point to move it;
-// elsewhere drag rotates, shift-drag or right-drag moves; wheel dollies.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <string>
 
@@ -140,12 +139,13 @@ private:
     Camera camera{1, 1, vec3(0, 0, 0), vec3(0, 0, -6), 30};
 };
 
-ABINITIO_DEMO(TessCurve, {.id = "tess-curve",
-                          .chapter = 19,
-                          .section = "19.4",
-                          .title = "Tessellation of a Bezier curve with isolines",
-                          .keys = "- / =: segments down / up (shift: halve / double); drag a control point: "
-                                  "move it; elsewhere drag: rotate, shift-drag or right-drag: move; wheel: "
-                                  "dolly"});
+ABINITIO_DEMO(TessCurve,
+              {.id = "tess-curve",
+               .chapter = 19,
+               .section = "19.4",
+               .title = "Tessellation of a Bezier curve with isolines",
+               .keys = "- / =: segments down / up (shift: halve / double; 1..64); drag a control point: "
+                       "move it; elsewhere drag: rotate, shift-drag or right-drag: move; wheel: "
+                       "dolly"});
 
 }  // namespace

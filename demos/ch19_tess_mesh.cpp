@@ -8,11 +8,7 @@
 // silhouette, which bump mapping cannot. The evaluation shader also sees the whole triangle, so it
 // decides there whether the triangle faces away from the eye and, if so, reverses the normal: back
 // faces are lit in one pass, not the two passes (cull, flip, redraw) of the classic method.
-// Variants (Tab): flat — zero displacement: the plain mesh's silhouette; open — undisplaced, the near
-// half cut away so the inside (back faces) shows, lit by the one-pass reversal; unlit-backs — the same
-// opening without the reversal: back faces turn away from the light and show dark (the book's figure 19-11,
-// left). Keys: drag rotates, shift-drag moves, wheel dollies; + / - : more / less displacement; [ / ] :
-// tessellation level down / up (1..16); B toggles the back-face reversal.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -182,11 +178,12 @@ ABINITIO_DEMO(TessMesh,
                .chapter = 19,
                .section = "19.7",
                .title = "Triangle mesh tessellated, displaced along its normals, back faces lit in one pass",
-               .keys = "drag: rotate; shift-drag: move; wheel: dolly; + / -: displacement; [ / ]: level; "
-                       "B: back-face reversal; Tab: next variant",
+               .keys = "drag: rotate; shift-drag: move; wheel: dolly; + / -: displacement; "
+                       "[ / ]: level down / up (1..16); B: back-face reversal",
                .variants = {
                    {"flat", "zero displacement: the plain mesh's silhouette"},
                    {"open", "the near half cut away: the inside (back faces) lit by the one-pass reversal"},
-                   {"unlit-backs", "the same opening without the reversal: back faces dark"}}});
+                   {"unlit-backs",
+                    "the same opening without the reversal: back faces dark (figure 19-11, left)"}}});
 
 }  // namespace

@@ -5,9 +5,7 @@
 // generates, from four curves in s and then one in t (not the coefficient form of sec 18.6). Moving a
 // point re-sends 16 uniforms instead of re-tessellating on the CPU. The title bar shows the level and
 // the triangles generated (a GL_PRIMITIVES_GENERATED query).
-// Variants (Tab): lines — the generated triangles drawn as lines (glPolygonMode) over the shading.
-// Keys: drag a control point to move it; drag elsewhere rotates, shift-drag moves, wheel dollies;
-// + / - : tessellation level up / down (2..64); R restores the points and view.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cstdio>
 
@@ -133,7 +131,7 @@ ABINITIO_DEMO(
      .section = "19.3",
      .title = "Bezier patch tessellated on the GPU from 16 uniform control points",
      .keys = "drag a control point: move it; drag elsewhere: rotate; shift-drag: move; wheel: dolly; "
-             "+ / -: tessellation level; R: reset; Tab: next variant",
-     .variants = {{"lines", "the generated triangles drawn as lines over the shading"}}});
+             "+ / -: tessellation level up / down (2..64); R: reset",
+     .variants = {{"lines", "the generated triangles drawn as lines (glPolygonMode) over the shading"}}});
 
 }  // namespace

@@ -6,9 +6,7 @@
 // shape (the exercise's bonus: a texture other than Earth). Two-sided lighting lights the tube's
 // inside as seen through its open ends. The title bar shows the level and the triangles that
 // GL_PRIMITIVES_GENERATED counted (2 x level x level).
-// Keys: - and = lower and raise the level (shift: halve, double; 1..64); W wireframe; drag rotates,
-// shift-drag or right-drag moves, wheel dollies.
-// Variants (Tab): torus — Part B; the default is the cylinder of Part A.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <string>
 
@@ -140,9 +138,8 @@ ABINITIO_DEMO(TessShapes, {.id = "tess-shapes",
                            .chapter = 19,
                            .section = "19.2",
                            .title = "Tessellation exercise: a cylinder and a torus from a quad",
-                           .keys = "- / =: tessellation level down / up (shift: halve / double); W: "
-                                   "wireframe; drag: rotate, shift-drag or right-drag: move; wheel: dolly; "
-                                   "Tab: next variant",
+                           .keys = "- / =: tessellation level down / up (shift: halve / double; 1..64); W: "
+                                   "wireframe; drag: rotate, shift-drag or right-drag: move; wheel: dolly",
                            .variants = {{"torus", "Part B: the torus (the default is Part A's cylinder)"}}});
 
 }  // namespace

@@ -7,10 +7,7 @@
 // Himalaya and Andes rise above the silhouette. The globe turns (west to east) about its tilted axis,
 // lit by a sun at the upper left. The title bar shows the level and the triangles counted by
 // GL_PRIMITIVES_GENERATED (2 x level x level for the one patch).
-// Keys: - and = lower and raise the level (shift: halve, double; 1..64); D toggles displacement; B
-// toggles the bump map; W wireframe; drag rotates, shift-drag or right-drag moves, wheel dollies.
-// Variants (Tab): texture — the texture-mapped globe only (figure 19-5, left): no displacement, no
-// bump; wireframe — the tessellation's triangles (at level 24) drawn over the globe.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <string>
 
@@ -180,10 +177,9 @@ ABINITIO_DEMO(
      .chapter = 19,
      .section = "19.2",
      .title = "Tessellation of a sphere: a mountainous Earth (texture, displacement, bump)",
-     .keys = "- / =: tessellation level down / up (shift: halve / double); D: displacement; B: bump "
-             "map; W: wireframe; drag: rotate, shift-drag or right-drag: move; wheel: dolly; Tab: "
-             "next variant",
-     .variants = {{"texture", "the texture-mapped globe only: no displacement, no bump"},
+     .keys = "- / =: tessellation level down / up (shift: halve / double; 1..64); D: displacement; B: bump "
+             "map; W: wireframe; drag: rotate, shift-drag or right-drag: move; wheel: dolly",
+     .variants = {{"texture", "figure 19-5 left: the texture-mapped globe only, no displacement, no bump"},
                   {"wireframe", "the tessellation's triangles (level 24) drawn over the globe"}},
      .animates = true});
 

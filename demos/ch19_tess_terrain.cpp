@@ -9,13 +9,10 @@
 // as the book sets them, so no control shader is needed; Display makes sec. 19.1's calls itself
 // (glPatchParameterfv, glPatchParameteri(GL_PATCH_VERTICES, 4), glDrawArrays(GL_PATCHES, 0, 4)). The
 // title bar shows the level and the triangles GL_PRIMITIVES_GENERATED counted (2 x level x level).
-// Keys: - and = lower and raise the level by one (with shift: halve, double; 1..64); W toggles
-// wireframe; B toggles the bump map; drag rotates, shift-drag or right-drag moves, wheel dollies.
-// Variants (Tab): flat — no displacement (heightScale 0), the plain quad with bump and texture, as
-// fig. 19-2's "flat, bump-mapped"; wireframe — the level 16 triangles as lines over the terrain.
 // Differs from the book: the bump's x, y are scaled by bumpScale (the map's relief), not heightScale,
 // so the flat quad (heightScale 0) keeps its bumps; the two are equal on the displaced terrain.
 // Differs from the book: the normal map stores z as (n.z+1)/2, so BumpNormal decodes it as 2b-1.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -251,9 +248,10 @@ ABINITIO_DEMO(
      .chapter = 19,
      .section = "19.1",
      .title = "Tessellation of a height field: displacement, bump and texture maps",
-     .keys = "- / =: tessellation level down / up (shift: halve / double); W: wireframe; B: bump "
-             "map on/off; drag: rotate, shift-drag or right-drag: move; wheel: dolly; Tab: next variant",
-     .variants = {{"flat", "no displacement (heightScale 0): the flat quad, bump and texture mapped"},
+     .keys = "- / =: tessellation level down / up (shift: halve / double; 1..64); W: wireframe; B: bump "
+             "map on/off; drag: rotate, shift-drag or right-drag: move; wheel: dolly",
+     .variants = {{"flat",
+                   "no displacement (heightScale 0): the flat quad, bump and texture mapped (fig. 19-2)"},
                   {"wireframe", "the tessellation's triangles (level 16) drawn over the terrain"}},
      .animates = true});
 

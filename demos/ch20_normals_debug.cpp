@@ -3,10 +3,8 @@
 // each triangle's outline (green) and, from its centre, the face normal the GPU computes from its three
 // points (yellow), emitted as line strips. What is drawn is the state of the GLSL program, not a CPU
 // emulation: along the silhouette the short normals stick out of the surface.
-// Variant (Tab): vertex-normals — also the normals the mesh supplies, from each vertex (magenta), to
-// compare with the computed face normals (a wrong input normal would stand out).
-// Keys: drag rotates, shift-drag or right-drag moves, wheel dollies; O outlines, N face normals,
-// V vertex normals, S shaded surface.
+// The mesh's own vertex normals can be drawn beside the computed ones: a wrong input normal stands out.
+// Keys and variants: see the registration below.
 #include <vector>
 
 #include "abinitio/Camera.h"
@@ -175,7 +173,7 @@ ABINITIO_DEMO(
      .section = "20.4",
      .title = "An aid for debugging: triangle outlines and normals from a geometry shader",
      .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; O: outlines; N: face normals; "
-             "V: vertex normals; S: shaded surface; Tab: next variant",
+             "V: vertex normals; S: shaded surface",
      .variants = {{"vertex-normals", "also the mesh's own vertex normals (magenta), to compare"}}});
 
 }  // namespace

@@ -6,9 +6,7 @@
 // carries all four corners (flat), and the pixel shader computes Hormann–Tarini generalized barycentric
 // weights of the pixel with respect to the projected quad (in double precision), divides them by each
 // corner's w for perspective correction, and interpolates bilinearly: no diagonal to be seen.
-// Variant (Tab): textured — a checkerboard through the corners' uvs: the squares bend at the diagonal on
-// the left and stay in smooth rows on the right.
-// Keys: drag rotates, shift-drag or right-drag moves, wheel dollies.
+// Keys and variants: see the registration below.
 #include <vector>
 
 #include "abinitio/Camera.h"
@@ -184,7 +182,9 @@ ABINITIO_DEMO(
      .section = "20.3",
      .title =
          "Quad interpolation: two triangles (left) vs Hormann-Tarini bilinear, perspective-correct (right)",
-     .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; Tab: next variant",
-     .variants = {{"textured", "a checkerboard through the uvs: bent at the diagonal on the left only"}}});
+     .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly",
+     .variants = {
+         {"textured",
+          "a checkerboard through the uvs: bent at the diagonal on the left, smooth rows on the right"}}});
 
 }  // namespace

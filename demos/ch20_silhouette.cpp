@@ -6,8 +6,7 @@
 // a fixed number of pixels wide (through the viewport matrix), lengthened by half its width so
 // consecutive segments join, and pulled slightly toward the eye so the surface beside it cannot hide it.
 // The OBJ's vertices are split along uv seams; adjacency needs the surface, so the points are welded.
-// Variant (Tab): lines-only — the silhouette alone, no shaded surface (hidden parts still hidden by depth).
-// Keys: drag rotates, shift-drag or right-drag moves, wheel dollies; +/- line width.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -151,13 +150,13 @@ private:
     Camera camera{1, 1, vec3(15, 145, 0), vec3(0, 0, -5), 30};
 };
 
-ABINITIO_DEMO(
-    Silhouette,
-    {.id = "silhouette",
-     .chapter = 20,
-     .section = "20.2",
-     .title = "Silhouette edges from GL_TRIANGLES_ADJACENCY, drawn as thick quads",
-     .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; +/-: line width; Tab: next variant",
-     .variants = {{"lines-only", "the silhouette alone; the surface only hides what is behind it"}}});
+ABINITIO_DEMO(Silhouette,
+              {.id = "silhouette",
+               .chapter = 20,
+               .section = "20.2",
+               .title = "Silhouette edges from GL_TRIANGLES_ADJACENCY, drawn as thick quads",
+               .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; +/-: line width",
+               .variants = {
+                   {"lines-only", "the silhouette alone; the surface only hides what is behind it"}}});
 
 }  // namespace

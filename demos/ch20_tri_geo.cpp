@@ -4,9 +4,7 @@
 // in its own colour (red: the original, green, blue, cyan: the new ones) with its own face normal, so a
 // faceted, lit tetrahedron appears. A GL_PRIMITIVES_GENERATED query counts what the geometry shader
 // emitted, shown in the corner (and in Status()): 1 triangle in, 4 out.
-// Variant (Tab): bipyramid — the chapter's exercise, another object from the same triangle: a vertex
-// above and one below the centre, six triangles out.
-// Keys: drag rotates, shift-drag or right-drag moves, wheel dollies.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -152,7 +150,9 @@ ABINITIO_DEMO(TriGeo,
                .chapter = 20,
                .section = "20.1",
                .title = "Geometry creation: a tetrahedron emitted by the geometry shader from one triangle",
-               .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; Tab: next variant",
-               .variants = {{"bipyramid", "exercise 20.1: another object, six triangles from one"}}});
+               .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly",
+               .variants = {
+                   {"bipyramid",
+                    "exercise 20.1: a vertex above and one below the centre: six triangles from one"}}});
 
 }  // namespace

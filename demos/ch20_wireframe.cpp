@@ -5,10 +5,7 @@
 // (noperspective, so the rasterizer interpolates it linearly in the screen). The pixel shader takes the
 // smallest of the three as the distance to the nearest edge and blends line and shade with smoothstep,
 // so lines are a fixed width in pixels and there is no z-fighting (no second pass, no depth offset).
-// Variants (Tab): lines-only — depth test off, colour (0,0,0,1-t) blended over the background: every
-// edge, front and back, and nothing in between; hidden-line — depth test on, colour (t,t,t,1): white
-// polygons hide the edges behind them.
-// Keys: drag rotates, shift-drag or right-drag moves, wheel dollies; +/- line width.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <vector>
 
@@ -157,14 +154,14 @@ private:
     Camera camera{1, 1, vec3(35, 20, 0), vec3(0, 0, -6), 30};
 };
 
-ABINITIO_DEMO(
-    Wireframe,
-    {.id = "wireframe",
-     .chapter = 20,
-     .section = "20.2",
-     .title = "Line-on-polygon shading: one-pass wireframe from screen-space edge distances",
-     .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; +/-: line width; Tab: next variant",
-     .variants = {{"lines-only", "depth test off, (0,0,0,1-t) blended: all edges, front and back"},
-                  {"hidden-line", "depth test on, (t,t,t,1): polygons hide the edges behind them"}}});
+ABINITIO_DEMO(Wireframe,
+              {.id = "wireframe",
+               .chapter = 20,
+               .section = "20.2",
+               .title = "Line-on-polygon shading: one-pass wireframe from screen-space edge distances",
+               .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; +/-: line width",
+               .variants = {
+                   {"lines-only", "depth test off, (0,0,0,1-t) blended: all edges, front and back"},
+                   {"hidden-line", "depth test on, (t,t,t,1): polygons hide the edges behind them"}}});
 
 }  // namespace

@@ -5,7 +5,7 @@
 // the angle between them); the arc between the two vectors is drawn on the sphere, its end points
 // marked, and the corner reads the drag's angle and axis. The cow's own x, y, z axes (red, green,
 // blue) show its orientation. A drag outside the circle slides on the rim: a roll about the view z.
-// Keys: drag rotates; R resets the orientation.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 #include <string>

@@ -6,8 +6,7 @@
 // centred on its projected origin, so it spins about its own centre and the others stay put; while
 // the button is down the drag's arc is drawn on that mesh's ball, as in `arcball` (sec. 21.7).
 // A click on empty space clears the selection.
-// Keys: drag on a centre dot: move; drag inside a mesh's circle: rotate; wheel: move the selected
-// mesh toward or away from the viewer; R: reset.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 #include <string>

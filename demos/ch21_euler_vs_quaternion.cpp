@@ -6,7 +6,8 @@
 // tumbles through a non-planar path to reach the same end. Grey ghosts mark the two keys; the
 // trails follow the pointer's tip (yellow, cyan) and its fin (dimmer) over the whole interpolation.
 // Time-driven: the parameter eases from 0 to 1 and back every 4 seconds (slow in, slow out), so it
-// is 0.5 at 1 second. Keys: Space pauses; P steps the parameter by 0.1 while paused.
+// is 0.5 at 1 second.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -121,7 +122,7 @@ ABINITIO_DEMO(EulerVsQuaternion,
                .chapter = 21,
                .section = "21.4",
                .title = "Euler-angle vs quaternion interpolation: the wobble vs the planar sweep",
-               .keys = "Space: pause; P: step the parameter while paused",
+               .keys = "Space: pause; P: step the parameter by 0.1 while paused",
                .animates = true});
 
 }  // namespace

@@ -5,8 +5,7 @@
 // - arcs: fading dots trace where it was over the last second;
 // - squash and stretch: by differential scaling, keeping its volume (x and z scale by 1/sqrt(y
 //   scale)); near contact it squashes flat against the floor, in flight it stretches with its speed.
-// Variants: rigid — the same path with no squash or stretch, and linear (constant-speed) timing, to
-// compare how lifeless it looks.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 
@@ -87,12 +86,13 @@ private:
     }
 };
 
-ABINITIO_DEMO(Animation, {.id = "animate",
-                            .chapter = 22,
-                            .section = "22.5",
-                            .title = "Animation principles: squash and stretch, arcs, slow in and slow out",
-                            .keys = "Tab: rigid variant",
-                            .variants = {{"rigid", "no squash or stretch, constant-speed timing"}},
-                            .animates = true});
+ABINITIO_DEMO(Animation,
+              {.id = "animate",
+               .chapter = 22,
+               .section = "22.5",
+               .title = "Animation principles: squash and stretch, arcs, slow in and slow out",
+               .variants = {{"rigid",
+                             "no squash or stretch, constant-speed timing: see how lifeless it looks"}},
+               .animates = true});
 
 }  // namespace

@@ -4,8 +4,7 @@
 // Mesh::SetToWorld on the base propagates child.toWorld = parent.toWorld * child.wrtParent down
 // the tree, so turning a joint carries every part beyond it. Dots mark the elbow (green), the wrist
 // (blue) and the shade's tip (red).
-// Variants: wave — the joints swing with time.
-// Keys: Q/A shoulder, W/S elbow, E/D wrist (10 degrees each), Z/X turn the base; R resets.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 
@@ -108,7 +107,7 @@ ABINITIO_DEMO(Articulation,
                .chapter = 22,
                .section = "22.2",
                .title = "Articulation: a lamp as a hierarchy of meshes; a parent joint carries its children",
-               .keys = "Q/A shoulder, W/S elbow, E/D wrist, Z/X base; R: reset",
+               .keys = "Q/A shoulder, W/S elbow, E/D wrist (10 degrees each), Z/X base; R: reset",
                .variants = {{"wave", "the joints swing with time"}},
                .animates = true});
 

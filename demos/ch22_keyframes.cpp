@@ -4,9 +4,7 @@
 // by slerp, scale and position linearly; the matrix is built from the parts, never by blending
 // matrix elements. Grey ghosts stand at the keys, a line traces the whole path of the origin; the
 // red dot is the cow's origin and the green dot a point on its z axis, showing its orientation.
-// Variants: spline — the higher-order interpolant the exercise asks for: the position follows a
-// closed Catmull-Rom spline through the keys (smooth at the keys, no corner), orientation still slerped.
-// Keys: Space pauses.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -108,13 +106,16 @@ private:
     }
 };
 
-ABINITIO_DEMO(Keyframes,
-              {.id = "keyframes",
-               .chapter = 22,
-               .section = "22.6",
-               .title = "Key frames: Frame {position, scale, orientation} interpolated (slerp + position)",
-               .keys = "Space: pause; Tab: spline variant",
-               .variants = {{"spline", "Catmull-Rom position through the keys (higher order)"}},
-               .animates = true});
+ABINITIO_DEMO(
+    Keyframes,
+    {.id = "keyframes",
+     .chapter = 22,
+     .section = "22.6",
+     .title = "Key frames: Frame {position, scale, orientation} interpolated (slerp + position)",
+     .keys = "Space: pause",
+     .variants =
+         {{"spline",
+           "the exercise's higher order: a closed Catmull-Rom position through the keys, still slerped"}},
+     .animates = true});
 
 }  // namespace

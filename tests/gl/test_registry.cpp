@@ -4,9 +4,11 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <regex>
 
 #include "Harness.h"
 #include "abinitio/DemoRunner.h"
+#include "abinitio/Window.h"
 
 namespace abinitio::test {
 namespace {
@@ -126,6 +128,46 @@ TEST(Registry, IdsAreUniqueAndDescribed) {
         EXPECT_FALSE(d.section.empty()) << d.id;
         EXPECT_GT(d.chapter, 0) << d.id;
         for (const Variant &v : d.variants) EXPECT_FALSE(v.description.empty()) << d.id << ":" << v.name;
+    }
+}
+
+// Whether text names one of the keys the app handles for every demo (Tab, H, PageUp/PageDown,
+// the arrows, F12, Esc).
+bool NamesAnAppKey(const std::string &text) {
+    static const std::regex words(R"(\b(tab|page ?up|page ?down|arrows?|f12|esc|escape)\b)",
+                                  std::regex::icase);
+    static const std::regex help(R"(\bH\b)");
+    return std::regex_search(text, words) || std::regex_search(text, help);
+}
+
+size_t Count(const std::string &text, const std::string &part) {
+    size_t n = 0;
+    for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + part.size())) n++;
+    return n;
+}
+
+// The app lists its own keys once, in the help; a demo's registered keys must leave them out.
+TEST(Registry, DemoKeysLeaveTheAppsKeysToTheApp) {
+    EXPECT_TRUE(NamesAnAppKey("drag: rotate; Tab: next variant"));  // the check itself can fail
+    EXPECT_TRUE(NamesAnAppKey("H: help"));
+    EXPECT_TRUE(NamesAnAppKey("PageDown: next demo"));
+    EXPECT_FALSE(NamesAnAppKey("shift-drag: move; F / shift-F: wider / narrower field of view"));
+    EXPECT_TRUE(NamesAnAppKey(kAppKeys));
+    for (const DemoInfo &d : Demos())
+        EXPECT_FALSE(NamesAnAppKey(d.keys)) << d.id << "'s .keys names an app-wide key: " << d.keys;
+}
+
+// The help (H, and printed when a demo starts) is the registration's title, keys and variants, each
+// once, then the app's keys once; Tab appears only with the variants it steps through.
+TEST(Registry, HelpTextComesFromTheRegistration) {
+    for (const DemoInfo &d : Demos()) {
+        std::string text = HelpText(d);
+        EXPECT_EQ(Count(text, d.title), 1u) << text;
+        if (!d.keys.empty()) EXPECT_EQ(Count(text, d.keys), 1u) << text;
+        for (const Variant &v : d.variants)
+            EXPECT_EQ(Count(text, "    " + v.name + ": " + v.description + "\n"), 1u) << text;
+        EXPECT_EQ(Count(text, "Tab"), d.variants.empty() ? 0u : 1u) << text;
+        EXPECT_EQ(Count(text, kAppKeys), 1u) << text;
     }
 }
 

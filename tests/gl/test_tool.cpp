@@ -43,6 +43,19 @@ TEST(Tool, ListsDemosInBookOrder) {
     EXPECT_NE(r.output.find("--variant checker"), std::string::npos);
 }
 
+// `list` shows what the registration says: every demo's title and every variant with its description.
+TEST(Tool, ListComesFromTheRegistration) {
+    Result r = Tool("list");
+    ASSERT_EQ(r.code, 0) << r.output;
+    for (const DemoInfo &d : Demos()) {
+        EXPECT_NE(r.output.find(d.id), std::string::npos) << d.id;
+        EXPECT_NE(r.output.find(d.title), std::string::npos) << d.id;
+        for (const Variant &v : d.variants)
+            EXPECT_NE(r.output.find("--variant " + v.name + ": " + v.description), std::string::npos)
+                << d.id << ":" << v.name;
+    }
+}
+
 TEST(Tool, HelpEverywhere) {
     for (const char *command : {"--help", "list --help", "run --help", "render --help", "gallery --help",
                                 "info --help", "bench --help"}) {

@@ -35,6 +35,7 @@ std::string Usage() {
         "  render ID --out FILE.png     render a demo headless (--size WxH --time T --variant V --events "
         "SCRIPT)\n"
         "  gallery [--out DIR]          render every demo and variant into DIR/index.html\n"
+        "  gallery --sheet FILE.png     every demo's default picture, labelled, in one PNG grid\n"
         "  view FILE [--out FILE.png]   a mesh (OBJ or STL) in a window, or rendered to a PNG\n"
         "  info                         OpenGL vendor, renderer, versions, profile and limits\n";
     for (const CommandInfo &c : Extra()) text += "  " + c.usage + "\n";

@@ -1,6 +1,7 @@
 #include "abinitio/ToolCommands.h"
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <fstream>
 
 #include "abinitio/Assets.h"
+#include "abinitio/ContactSheet.h"
 #include "abinitio/Headless.h"
 #include "abinitio/Main.h"
 #include "abinitio/ToolOptions.h"
@@ -213,16 +215,53 @@ int Render(const Args &args) {
     return result.glErrors ? 1 : 0;
 }
 
+// `gallery --sheet FILE.png`: every demo's default picture, labelled with its id, in one PNG grid.
+static int Sheet(const Options &o) {
+    std::string path = o.Get("--sheet");
+    SheetLayout layout;
+    if (o.Has("--size") && !ParseSize(o.Get("--size"), layout.cellWidth, layout.cellHeight))
+        return UsageError("gallery", SizeError(o.Get("--size")));
+    if (o.Has("--time") && !ParseTime(o.Get("--time"), layout.time)) return UsageError("gallery", "bad time");
+    if (o.Has("--columns") && (layout.columns = std::atoi(o.Get("--columns").c_str())) <= 0)
+        return UsageError("gallery", "bad --columns '" + o.Get("--columns") + "', expected a count > 0");
+    // The folder is checked first, so that a wrong path fails in a moment rather than after every demo.
+    std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
+    if (!std::filesystem::is_directory(folder) || access(folder.c_str(), W_OK) != 0) {
+        std::fprintf(stderr, "abinitio gallery: cannot write %s: %s is not a writable folder\n", path.c_str(),
+                     folder.c_str());
+        return 1;
+    }
+    std::vector<const DemoInfo *> demos;
+    for (const DemoInfo &d : Demos()) demos.push_back(&d);
+    Image sheet;
+    std::vector<std::string> failed;
+    std::string error;
+    if (!RenderContactSheet(demos, layout, sheet, &failed, &error) || !WritePNG(path, sheet, &error)) {
+        std::fprintf(stderr, "abinitio gallery: %s\n", error.c_str());
+        return 1;
+    }
+    for (const std::string &f : failed)
+        std::fprintf(stderr, "abinitio gallery: not rendered: %s\n", f.c_str());
+    std::printf("%s\n", path.c_str());
+    return failed.empty() ? 0 : 1;
+}
+
 int Gallery(const Args &args) {
-    Options o(args, {"--out", "--size", "--time"});
+    Options o(args, {"--out", "--size", "--time", "--sheet", "--columns"});
     if (!o.error.empty()) return UsageError("gallery", o.error);
     if (o.help) {
         PrintHelp(
             "usage: abinitio gallery [--out DIR] [--size WxH] [--time T]\n"
+            "       abinitio gallery --sheet FILE.png [--size WxH] [--columns N] [--time T]\n"
             "  renders every demo and variant headless (default 256x256 at T = 1 s) into DIR\n"
-            "  (default ./gallery) and writes DIR/index.html; prints the page's path.");
+            "  (default ./gallery) and writes DIR/index.html; prints the page's path.\n"
+            "  --sheet: every demo's default picture (default 160x160 each), its id written under it,\n"
+            "  N to a row (default 8), in one PNG.");
         return 0;
     }
+    if (o.Has("--sheet"))
+        return o.Has("--out") ? UsageError("gallery", "--sheet and --out exclude each other") : Sheet(o);
+    if (o.Has("--columns")) return UsageError("gallery", "--columns goes with --sheet");
     std::string dir = o.Get("--out", "gallery");
     int w = 256, h = 256;
     double time = 1;

@@ -125,21 +125,26 @@ int Mods(GLFWwindow *w) {
     return mods;
 }
 
-// The current demo's title, section, keys and variants, and the app's own keys.
-std::string HelpText() {
-    const DemoInfo *info = app->runner.info();
-    if (!info) return "";
-    std::string text = info->id + " - " + info->title + " (book section " + info->section + ")\n";
-    if (!info->keys.empty()) text += "  " + info->keys + "\n";
-    for (const Variant &v : info->variants) text += "  variant " + v.name + ": " + v.description + "\n";
-    text +=
-        "  app: PageUp/PageDown or arrows: other demo, Tab: next variant, F12: screenshot, H: help, Esc: "
-        "quit\n";
-    return text;
+}  // namespace
+
+const char *const kAppKeys = "PageUp/PageDown or arrows: other demo, F12: screenshot, H: help, Esc: quit";
+
+std::string HelpText(const DemoInfo &info) {
+    std::string text = info.id + " - " + info.title + " (book section " + info.section + ")\n";
+    if (!info.keys.empty()) text += "  keys: " + info.keys + "\n";
+    // Tab is listed here, once, because only a demo with variants has a use for it.
+    if (!info.variants.empty()) text += "  variants (Tab: next, shift-Tab: previous):\n";
+    for (const Variant &v : info.variants) text += "    " + v.name + ": " + v.description + "\n";
+    return text + "  app: " + kAppKeys + "\n";
 }
 
+namespace {
+
+// The current demo's help, or "" before one has started.
+std::string CurrentHelpText() { return app->runner.info() ? HelpText(*app->runner.info()) : ""; }
+
 void PrintHelp() {
-    std::printf("\n%s", HelpText().c_str());
+    std::printf("\n%s", CurrentHelpText().c_str());
     std::fflush(stdout);
 }
 
@@ -156,7 +161,7 @@ void DrawOverlay(int width, int height) {
     };
     BindDefaultFramebuffer();
     glViewport(0, 0, width, height);
-    if (app->showHelp) draw(HelpText(), height - 8, vec3(1, 1, .6f));
+    if (app->showHelp) draw(CurrentHelpText(), height - 8, vec3(1, 1, .6f));
     if (!status.empty()) draw(status, 8 + DebugText::LineHeight(scale), vec3(1, .4f, .3f));
 }
 

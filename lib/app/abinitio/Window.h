@@ -23,6 +23,14 @@ struct WindowOptions {
                                      // scripted input, one due event before each frame (app keys work too)
 };
 
+// The keys the window handles itself for every demo (Tab, which steps through variants, is listed
+// with the variants): one line of the help text, so that no demo's registered keys repeat them.
+extern const char *const kAppKeys;
+
+// The help shown by H and printed when a demo starts: id, title and section, the registered keys and
+// variants, then kAppKeys; all of it from the registration.
+std::string HelpText(const DemoInfo &info);
+
 // True when a window can be opened (a display is reachable).
 bool DisplayAvailable();
 
