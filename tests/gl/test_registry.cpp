@@ -163,7 +163,11 @@ TEST(Registry, HelpTextComesFromTheRegistration) {
     for (const DemoInfo &d : Demos()) {
         std::string text = HelpText(d);
         EXPECT_EQ(Count(text, d.title), 1u) << text;
-        if (!d.keys.empty()) EXPECT_EQ(Count(text, d.keys), 1u) << text;
+        if (d.keys.empty()) {
+            EXPECT_EQ(Count(text, "keys:"), 0u) << text;
+        } else {
+            EXPECT_EQ(Count(text, d.keys), 1u) << text;
+        }
         for (const Variant &v : d.variants)
             EXPECT_EQ(Count(text, "    " + v.name + ": " + v.description + "\n"), 1u) << text;
         EXPECT_EQ(Count(text, "Tab"), d.variants.empty() ? 0u : 1u) << text;

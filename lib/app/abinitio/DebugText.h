@@ -22,7 +22,6 @@ private:
     Program program;
     VertexArray vao;
     Buffer vbo, ebo;
-    size_t capacity = 0;
 };
 
 }  // namespace abinitio

@@ -133,7 +133,7 @@ std::string HelpText(const DemoInfo &info) {
     std::string text = info.id + " - " + info.title + " (book section " + info.section + ")\n";
     if (!info.keys.empty()) text += "  keys: " + info.keys + "\n";
     // Tab is listed here, once, because only a demo with variants has a use for it.
-    if (!info.variants.empty()) text += "  variants (Tab: next, shift-Tab: previous):\n";
+    if (!info.variants.empty()) text += "  variants (Tab; with shift, backwards):\n";
     for (const Variant &v : info.variants) text += "    " + v.name + ": " + v.description + "\n";
     return text + "  app: " + kAppKeys + "\n";
 }
