@@ -24,6 +24,10 @@ int faces[][4] = {{1, 3, 2, 0}, {6, 7, 5, 4}, {4, 5, 1, 0}, {3, 7, 6, 2}, {2, 6,
 // vertices, and uses verts.data(): a vector here, vertices naming its storage).
 struct Vertex {
     vec3 point, color, normal;
+    Vertex() = default;
+    // The book's Vertex(p, c, n) is C++20's aggregate initialisation by parentheses, which clang
+    // before 16 lacks.
+    Vertex(vec3 p, vec3 c, vec3 n) : point(p), color(c), normal(n) {}
 };
 std::vector<Vertex> verts(24);
 Vertex *vertices = verts.data();

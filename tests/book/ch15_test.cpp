@@ -238,8 +238,12 @@ TEST(BookCh15, TextureAndBumpMaps) {
     EXPECT_TRUE(SetUniform(shaderId, "normalMap", normalUnit));
     int nPts = nVrts;
     int sizePts = nPts * sizeof(vec3), sizeTex = nPts * sizeof(vec2);
+// The book casts int offsets to void *, as printed here; the warning that draws is silenced.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wint-to-pointer-cast"
     EXPECT_GE(VertexAttribPointer(program, "uaxis", 3, 0, (void *)(2 * sizePts + sizeTex)), 0);
     EXPECT_GE(VertexAttribPointer(program, "vaxis", 3, 0, (void *)(3 * sizePts + sizeTex)), 0);
+#pragma GCC diagnostic pop
     void *pointer = nullptr;
     glGetVertexAttribPointerv(glGetAttribLocation(program, "uaxis"), GL_VERTEX_ATTRIB_ARRAY_POINTER,
                               &pointer);
