@@ -71,7 +71,7 @@ public:
         glDisable(GL_DEPTH_TEST);
         mat4 fullview = persp * view;
         UseDrawShader(fullview, Width(), Height());
-        Trail([this](float s) { return EulerAt(s); }, eulerCentre, vec3(1, .9f, .2f));
+        Trail([](float s) { return EulerAt(s); }, eulerCentre, vec3(1, .9f, .2f));
         Trail([this](float s) { return QuaternionAt(s); }, quaternionCentre, vec3(.3f, 1, 1));
         Disk(World(EulerAt(t), eulerCentre, tip), 12, eulerTip);
         Disk(World(QuaternionAt(t), quaternionCentre, tip), 12, quaternionTip);
