@@ -14,7 +14,8 @@ FOLDERS=(lib demos tool tests bench)
 AS_PRINTED='^tool/templates/book\.'
 
 if (($#)); then
-  mapfile -t files < <(git diff --name-only --diff-filter=ACMR "$1" -- "${FOLDERS[@]}")
+  # From where this branch left BASE, so that what BASE changed since is not counted as ours.
+  mapfile -t files < <(git diff --name-only --diff-filter=ACMR "$(git merge-base "$1" HEAD)" -- "${FOLDERS[@]}")
 else
   mapfile -t files < <(git ls-files -- "${FOLDERS[@]}")
 fi
