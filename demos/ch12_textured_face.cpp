@@ -11,11 +11,7 @@
 // with the identity transform (so the raw uvs show), and U turns lighting off so only the texel shows.
 // Differs from the book: the scale has an x and a y factor, not one s, since the photo's face is
 // shorter than the mesh's (with one s the eyes align but the photo's mouth lands on the upper lip).
-// Variant (Tab): one-sided — texture only on the side whose normal faces the eye; the back is plain
-// skin colour (sec. 12.4 "One-Sided Texture"). B turns the face around to show its back.
-// Keys: X / shift-X move the texture +/-.05 in u, Y / shift-Y in v; S / shift-S scale it by 1.1 / 1/1.1
-// (about uv = 0), H / shift-H its height only; R resets the image's transform; drag rotates,
-// shift-drag moves, wheel dollies.
+// Keys and variants: see the registration below.
 #include <string>
 #include <vector>
 
@@ -230,7 +226,7 @@ ABINITIO_DEMO(TexturedFace,
                .title = "A texture-mapped face: uvs from x, y and a textureTransform that aligns the photo",
                .keys = "X/shift-X, Y/shift-Y: move the texture; S/shift-S: scale it, H/shift-H: its height; "
                        "R: reset; T: photo / UV test image; U: lighting on/off; B: turn the face around; "
-                       "drag: rotate; shift-drag: move; wheel: dolly; Tab: next variant",
+                       "drag: rotate; shift-drag: move; wheel: dolly",
                .variants = {{"one-sided", "texture on the front only; the back is plain (sec. 12.4)"}}});
 
 }  // namespace

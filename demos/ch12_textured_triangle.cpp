@@ -7,18 +7,13 @@
 // texture shows at full strength). The image is a photo (assets/textures/chelsea.png; the book uses
 // parrots); T switches to a numbered UV test image (assets/textures/uvtest.png) that shows which
 // corner of the texture lands where.
-// Variants (Tab): changed-uvs — figure 12-2: the same triangle with uvs {0,1}, {1,1}, {1,0}, so the
-// lower-right half of the image covers it, turned a quarter; changed-shape — figure 12-3: the top
-// corner moved right with the same uvs, so the texture stretches and shears with the triangle;
-// bump — exercise 14.5, the bump-mapped triangle: this textured triangle with sec. 14.4's pixel shader,
-// texture and bump together. The depth map of interest is the Earth's elevation
+// The bump variant is exercise 14.5, the bump-mapped triangle: this textured triangle with sec. 14.4's
+// pixel shader, texture and bump together. The depth map of interest is the Earth's elevation
 // (assets/textures/earth/srtm_ramp2...jpg, brighter is higher), made into a bump map by the book's
-// GetNormals(filename), with its paired colour map (land_shallow_topo) as the texture, so the upper-left
-// half of the world (the Americas) shows its mountains in relief under a light from the upper left. The
-// triangle's U and V axes are sec. 14.2's M = P Invert(T), constant over the one triangle. (A variant
-// of this demo rather than of bump-quad, as the exercise applies ch. 14 to the textured triangle.)
-// Keys: T photo / UV test image (bump: N turns the bump map off); drag rotates, shift-drag moves,
-// wheel dollies.
+// GetNormals(filename), with its paired colour map as the texture; the triangle's U and V axes are
+// sec. 14.2's M = P Invert(T). (A variant of this demo rather than of bump-quad, as the exercise
+// applies ch. 14 to the textured triangle.)
+// Keys and variants: see the registration below.
 #include <string>
 
 #include "abinitio/Camera.h"
@@ -206,7 +201,7 @@ ABINITIO_DEMO(TexturedTriangle,
                .section = "12.4",
                .title = "A textured triangle: uv coordinates select the part of the image",
                .keys = "T: photo / numbered UV test image; N: bump map on / off (bump); drag: rotate; "
-                       "shift-drag or right-drag: move; wheel: dolly; Tab: next variant",
+                       "shift-drag or right-drag: move; wheel: dolly",
                .variants = {
                    {"changed-uvs", "figure 12-2: uvs {0,1}, {1,1}, {1,0} show the other half, turned"},
                    {"changed-shape", "figure 12-3: the top corner moved; the texture stretches with it"},

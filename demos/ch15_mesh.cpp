@@ -3,16 +3,9 @@
 // class (sec 15.2: v/vt triplets become shared vertices, one VBO of points, normals and uvs, one EBO),
 // fitted into +/-1 and Phong shaded in eye space with normals through the normal matrix. The corner
 // shows the Euler characteristic V-E+F and the genus computed from the mesh (sec 15.4): 2 and 0 for
-// this closed, sphere-like surface.
-// Variants (Tab): faceted — sec 15.3: the normal comes from dFdx/dFdy of the eye-space position, so
-// the same shared vertices shade flat per triangle; textured — exercise 15.5: the cow's texture
-// through the file's uvs, modulated by the lighting; culled — sec 15.4: the near half is cut away by a
-// cleaving plane and back faces are culled, so the inside of the far half (all back faces) vanishes
-// and the background shows through the cut (C turns culling off to see the inside); stl and
-// stl-binary — sec 15.1: a spider read from an ASCII and from a binary STL file (assets/meshes/stl, the
-// same model in both formats): STL has one normal per facet and no uvs, so it is shown faceted.
-// Keys: drag rotates, shift-drag or right-drag moves, wheel dollies; F faceted, T texture,
-// C culling, X the cleaving plane.
+// this closed, sphere-like surface. STL files (the stl variants) have one normal per facet and no uvs,
+// so they are shown faceted.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <string>
 
@@ -119,7 +112,7 @@ ABINITIO_DEMO(MeshViewer,
                .section = "15.1",
                .title = "Mesh from file: OBJ mesh, faceted vs smooth, texture, back-face culling",
                .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; F: faceted; T: texture; "
-                       "C: back-face culling; X: cleaving plane; Tab: next variant",
+                       "C: back-face culling; X: cleaving plane",
                .variants = {{"faceted", "sec 15.3: flat shading from dFdx/dFdy, no duplicated vertices"},
                             {"textured", "exercise 15.5: the texture through the mesh's uvs"},
                             {"culled", "sec 15.4: cut open, back faces culled: the background shows inside"},

@@ -15,12 +15,7 @@
 // sides would read the height map at different uvs, so on an edge between two seam vertices the height
 // is blended from the corners' heights, averaged per position (the book does not say how it keeps the
 // whistle's seams shut).
-// Variants (Tab): flat — zero displacement (still bump- and texture-mapped): the plain mesh's
-// silhouette; open — undisplaced and plainly coloured, the near half cut away so the inside (back
-// faces) shows, lit by the one-pass reversal; unlit-backs — the same opening without the reversal: back
-// faces turn away from the light and show dark (the book's figure 19-11, left).
-// Keys: drag rotates, shift-drag moves, wheel dollies; + / - : more / less displacement; [ / ] :
-// tessellation level down / up (1..16); B toggles the back-face reversal.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -325,7 +320,7 @@ ABINITIO_DEMO(
      .title = "Triangle mesh tessellated, displaced by a height map, bump- and texture-mapped, back "
               "faces lit in one pass",
      .keys = "drag: rotate; shift-drag: move; wheel: dolly; + / -: displacement; [ / ]: level; "
-             "B: back-face reversal; Tab: next variant",
+             "B: back-face reversal",
      .variants = {{"flat", "zero displacement (still bump- and texture-mapped): the plain mesh's silhouette"},
                   {"open", "the near half cut away: the inside (back faces) lit by the one-pass reversal"},
                   {"unlit-backs", "the same opening without the reversal: back faces dark"}}});
