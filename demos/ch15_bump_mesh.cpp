@@ -9,10 +9,7 @@
 // takes it into the local frame U, V, N (TransformToLocal), Phong-shades with it and colours with the
 // texture (texture unit 0, bump map unit 1). The light is the red disk: drag it (the Mover, sec. 11.2)
 // and the relief shows as in figure 15-3.
-// Variants (Tab): plain — the same textured mesh and light without the bump map, for comparison;
-// normals — the bump map itself through the uvs (flat skin (127, 127, 255), the middle of fig. 15-2).
-// Keys: drag the light's disk: move it; wheel: move the selected light along the view, else dolly;
-// drag elsewhere: rotate, shift-drag: move; D / shift-D: deeper / shallower bumps (depth incline).
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -242,8 +239,8 @@ ABINITIO_DEMO(BumpMesh,
                .title = "Bump-mapped mesh: U/V axes per vertex, bump map from a depth map, movable light",
                .keys = "drag the light's disk: move it; wheel: move the selected light along the view (else "
                        "dolly); drag elsewhere: rotate, shift-drag: move; D / shift-D: deeper / shallower "
-                       "bumps; Tab: next variant",
+                       "bumps (depth incline)",
                .variants = {{"plain", "the same textured mesh and light without the bump map"},
-                            {"normals", "the bump map itself through the uvs (RGB from GetNormals)"}}});
+                            {"normals", "the bump map itself through the uvs (RGB from GetNormals; flat skin is (127, 127, 255))"}}});
 
 }  // namespace
