@@ -20,6 +20,7 @@
 #include "abinitio/MeshBasics.h"
 #include "abinitio/MeshIO.h"
 #include "abinitio/MeshTopology.h"
+#include "abinitio/Polygon.h"
 
 #ifdef ABINITIO_HAVE_TINYOBJLOADER
 #include <tiny_obj_loader.h>
@@ -786,7 +787,7 @@ TEST(MeshIO, AgreesWithTinyObjLoader) {
         MeshData mesh;
         ASSERT_TRUE(ReadAsciiObj(file, mesh, &error)) << error;
         tinyobj::ObjReaderConfig config;
-        config.triangulate = false;  // it splits quads along the shorter diagonal; we fan, as the book does
+        config.triangulate = false;  // it splits quads along the shorter diagonal; we fan convex ones
         config.mtl_search_path = fs::path(file).parent_path().string();
         tinyobj::ObjReader reader;
         ASSERT_TRUE(reader.ParseFromFile(file, config)) << reader.Error();
@@ -796,9 +797,16 @@ TEST(MeshIO, AgreesWithTinyObjLoader) {
         for (const auto &shape : reader.GetShapes()) {
             size_t first = 0;
             for (auto nv : shape.mesh.num_face_vertices) {
-                for (size_t i = 1; i + 1 < nv; i++)
-                    for (size_t c : {first, first + i, first + i + 1})
-                        corners.push_back(shape.mesh.indices[c]);
+                // split as the reader splits polygons (fans, or ear clipping where concave)
+                std::vector<vec3> polygon;
+                std::vector<int> ring;
+                for (size_t i = 0; i < nv; i++) {
+                    polygon.push_back(
+                        vec3(&attrib.vertices[3 * size_t(shape.mesh.indices[first + i].vertex_index)]));
+                    ring.push_back(int(i));
+                }
+                for (int3 t : TriangulatePolygon(polygon, ring))
+                    for (int c : {t.i1, t.i2, t.i3}) corners.push_back(shape.mesh.indices[first + c]);
                 first += nv;
             }
         }

@@ -52,7 +52,8 @@ struct ObjInfo {
 };
 
 // Reads an ASCII OBJ file (sec 15.2). Faces may use v, v/vt, v//vn or v/vt/vn corners with
-// 1-based or negative (relative) indices; polygons are split into fans (0,i,i+1). Each distinct
+// 1-based or negative (relative) indices; polygons are triangulated by TriangulatePolygon (a fan when
+// convex, ear clipping in their plane otherwise, so concave faces stay concave). Each distinct
 // corner triplet becomes one vertex, so triangles index points, normals and uvs alike and are ready for
 // glDrawElements. Only the attributes asked for take part: with normals == nullptr the vn lines are
 // counted but not parsed, and the vn indices are neither read into the triplet nor range-checked (so

@@ -12,6 +12,7 @@
 
 #include "abinitio/MeshFile.h"
 #include "abinitio/ParseNumber.h"
+#include "abinitio/Polygon.h"
 
 namespace abinitio {
 
@@ -566,10 +567,22 @@ void Output(ObjParser &parser, std::vector<vec3> &points, std::vector<int3> &tri
 
 }  // namespace
 
-// A fan (0, i, i+1) over the polygon's corners.
+// The polygon split by TriangulatePolygon (a fan when convex, else ear clipping in its plane); a fan
+// when a corner's point is defined after the face, so its position is not known yet.
 void TriangulateFace(const int *vertices, const int *points, int n, const std::vector<vec3> &positions,
                      std::vector<int3> &triangles) {
-    for (int i = 1; i + 1 < n; i++) triangles.push_back(int3(vertices[0], vertices[i], vertices[i + 1]));
+    if (std::any_of(points, points + n, [&](int p) { return p < 0 || size_t(p) >= positions.size(); })) {
+        for (int i = 1; i + 1 < n; i++) triangles.push_back(int3(vertices[0], vertices[i], vertices[i + 1]));
+        return;
+    }
+    // the corners' own positions, so the triangles come back as corner numbers (a point may be a
+    // corner twice, as at a keyhole's bridge); reused between faces
+    thread_local std::vector<vec3> corners;
+    thread_local std::vector<int> ring;
+    corners.resize(size_t(n)), ring.resize(size_t(n));
+    for (int i = 0; i < n; i++) corners[size_t(i)] = positions[size_t(points[i])], ring[size_t(i)] = i;
+    for (int3 t : TriangulatePolygon(corners, ring))
+        triangles.push_back(int3(vertices[t.i1], vertices[t.i2], vertices[t.i3]));
 }
 
 // Parses the file in pieces, then builds the outputs; on failure the outputs are left empty.

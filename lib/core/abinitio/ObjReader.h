@@ -19,7 +19,7 @@ bool ReadObjInPieces(const std::string &filename, std::vector<vec3> &points, std
 
 // Appends the triangles of one polygon of n > 3 corners: vertices[i] is corner i's output vertex and
 // points[i] its index into positions (which lacks it when the file defines it after the face).
-// Today a fan (0, i, i+1); ear clipping of concave polygons plugs in here.
+// A fan (0, i, i+1) when convex, else ear clipping (TriangulatePolygon, Polygon.h).
 void TriangulateFace(const int *vertices, const int *points, int n, const std::vector<vec3> &positions,
                      std::vector<int3> &triangles);
 
