@@ -14,6 +14,8 @@ pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+pkg_check_modules(JPEG REQUIRED IMPORTED_TARGET libjpeg)  # libjpeg-turbo and libpng: JPEG and PNG
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)    # reading, as they are made for hostile files
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 
 include(cmake/EmbedText.cmake)
@@ -25,6 +27,7 @@ file(GLOB CORE_SOURCES CONFIGURE_DEPENDS lib/core/abinitio/*.cpp)
 add_library(abinitio_core STATIC ${CORE_SOURCES})
 target_include_directories(abinitio_core PUBLIC lib/core)
 target_include_directories(abinitio_core PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(abinitio_core PRIVATE PkgConfig::JPEG PkgConfig::PNG)
 
 file(GLOB GL_SOURCES CONFIGURE_DEPENDS lib/gl/abinitio/*.cpp)
 add_library(abinitio_gl STATIC ${GL_SOURCES})
@@ -93,6 +96,10 @@ if(ABINITIO_TESTS)
 endif()
 if(ABINITIO_BENCH)
   add_subdirectory(bench)
+endif()
+option(ABINITIO_FUZZ "Build the readers' libFuzzer harnesses (clang only; fuzz/run.sh)" OFF)
+if(ABINITIO_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # --- install, the CMake package (installed and build tree), pkg-config, cpack -G DEB ---

@@ -83,9 +83,9 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libglfw3, libepoxy0, libegl1, libgl1, libfreetype6, libstdc++6, libc6, libgcc-s1, \
+    "libglfw3, libepoxy0, libegl1, libgl1, libfreetype6, libjpeg62-turbo, libpng16-16, libstdc++6, libc6, libgcc-s1, \
 libegl-mesa0 | libegl-vendor, libgl1-mesa-dri, \
-libglfw3-dev, libepoxy-dev, libegl-dev, libgl-dev, libfreetype-dev, libstb-dev, pkg-config, cmake, g++")
+libglfw3-dev, libepoxy-dev, libegl-dev, libgl-dev, libfreetype-dev, libstb-dev, libjpeg-dev, libpng-dev, pkg-config, cmake, g++")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "xvfb, ninja-build")
 set(CPACK_GENERATOR DEB)
 set(CPACK_STRIP_FILES ON)

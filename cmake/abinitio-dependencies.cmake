@@ -3,7 +3,7 @@
 # package and the build tree's.
 include(CMakeFindDependencyMacro)
 find_dependency(PkgConfig)
-foreach(spec "EPOXY epoxy" "GLFW glfw3" "EGL egl" "FREETYPE freetype2")
+foreach(spec "EPOXY epoxy" "GLFW glfw3" "EGL egl" "FREETYPE freetype2" "JPEG libjpeg" "PNG libpng")
   string(REPLACE " " ";" spec "${spec}")
   list(GET spec 0 prefix)
   list(GET spec 1 module)
@@ -12,7 +12,7 @@ foreach(spec "EPOXY epoxy" "GLFW glfw3" "EGL egl" "FREETYPE freetype2")
     if(NOT ${prefix}_FOUND)
       set(abinitio_FOUND FALSE)
       set(abinitio_NOT_FOUND_MESSAGE
-          "abinitio needs ${module} (pkg-config); on Debian: apt install libglfw3-dev libepoxy-dev libegl-dev libfreetype-dev")
+          "abinitio needs ${module} (pkg-config); on Debian: apt install libglfw3-dev libepoxy-dev libegl-dev libfreetype-dev libjpeg-dev libpng-dev")
       return()
     endif()
   endif()

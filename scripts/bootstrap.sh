@@ -11,6 +11,7 @@ PACKAGES=(
   libglfw3-dev libepoxy-dev libegl-dev libgl-dev # window, GL loader, EGL
   libegl-mesa0 libgl1-mesa-dri                  # Mesa's software OpenGL for headless rendering
   libfreetype-dev libstb-dev                    # text, images
+  libjpeg-dev libpng-dev                        # JPEG and PNG reading, hardened for hostile files
   libgtest-dev libbenchmark-dev libglm-dev      # tests, benchmarks, the math oracle
   libtinyobjloader-dev                          # OBJ reader benchmark peer and test oracle
   xvfb libx11-dev                               # the window tests (they read the windows' pixels)

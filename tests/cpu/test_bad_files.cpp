@@ -161,15 +161,25 @@ TEST(BadFiles, PatchCountBeyondTheFileAllocatesNothing) {
     EXPECT_TRUE(patches.empty());
 }
 
-// A PNG signature and IHDR chunk declaring width x height RGBA pixels, then a tiny IDAT and IEND
-// (stb does not check CRCs, so they are zero).
+// The CRC-32 of a PNG chunk's type and data (PNG's own, which libpng checks).
+uint32_t PngCrc(const std::string &bytes) {
+    uint32_t crc = 0xFFFFFFFFu;
+    for (unsigned char c : bytes) {
+        crc ^= c;
+        for (int k = 0; k < 8; k++) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1)));
+    }
+    return crc ^ 0xFFFFFFFFu;
+}
+
+// A PNG signature and IHDR chunk declaring width x height RGBA pixels, then a tiny IDAT (a zlib
+// header, no data) and IEND, each chunk with its right CRC.
 std::string PngHeader(uint32_t width, uint32_t height) {
     auto be32 = [](uint32_t v) { return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; };
-    std::string png = "\x89PNG\r\n\x1a\n";
-    png += be32(13) + "IHDR" + be32(width) + be32(height) + std::string{8, 6, 0, 0, 0} + be32(0);
-    png += be32(2) + "IDAT" + std::string{0x78, 0x01} + be32(0);
-    png += be32(0) + "IEND" + be32(0);
-    return png;
+    auto chunk = [&](const std::string &type, const std::string &data) {
+        return be32(uint32_t(data.size())) + type + data + be32(PngCrc(type + data));
+    };
+    return "\x89PNG\r\n\x1a\n" + chunk("IHDR", be32(width) + be32(height) + std::string{8, 6, 0, 0, 0}) +
+           chunk("IDAT", std::string{0x78, 0x01}) + chunk("IEND", "");
 }
 
 TEST(BadFiles, ImageHeaderBeyondThePixelLimitIsRefusedBeforeDecoding) {
@@ -197,6 +207,9 @@ TEST(BadFiles, ImageFailuresSayInWordsWhatIsWrong) {
     EXPECT_FALSE(ReadImage(file, image, &error));
     EXPECT_NE(error.find(file + ": the file is empty"), std::string::npos) << error;
     file = paths.Write("truncated.png", PngHeader(4, 4));  // a small header whose data is not there
+    EXPECT_FALSE(ReadImage(file, image, &error));
+    EXPECT_NE(error.find(file + ": its PNG data is corrupt: "), std::string::npos) << error;
+    file = paths.Write("text.bmp", "BM not a bitmap");  // stb's formats: its word, in words
     EXPECT_FALSE(ReadImage(file, image, &error));
     EXPECT_NE(error.find(file + ": "), std::string::npos) << error;
     EXPECT_NE(error.find("(stb: "), std::string::npos) << error;

@@ -1,0 +1,90 @@
+// JPEG and PNG decoding through libjpeg-turbo and libpng: good files decode to the right pixels,
+// malformed ones (tests/data/bad/image_*) are refused with one message naming the file and the problem.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "abinitio/Image.h"
+
+using namespace abinitio;
+
+namespace {
+
+const std::string kData = ABINITIO_SOURCE_DIR "/tests/data/";
+
+// Reads a fixture that must fail and returns the message.
+std::string Refusal(const std::string &name) {
+    Image image;
+    std::string error;
+    EXPECT_FALSE(ReadImage(kData + name, image, &error)) << name;
+    EXPECT_NE(error.find(kData + name + ": "), std::string::npos) << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;  // one line
+    return error;
+}
+
+}  // namespace
+
+TEST(ImageDecoders, ColourJpegDecodesBottomRowFirst) {
+    // written red across (x * 17) and blue down (y * 36, top row 0), quality 95
+    Image image;
+    std::string error;
+    ASSERT_TRUE(ReadImage(kData + "image_small.jpg", image, &error)) << error;
+    ASSERT_EQ(image.width, 16);
+    ASSERT_EQ(image.height, 8);
+    const uint8_t *topLeft = image.At(0, 7), *bottomRight = image.At(15, 0);
+    EXPECT_NEAR(topLeft[0], 0, 20);  // chroma is subsampled: a few steps off on so small a picture
+    EXPECT_NEAR(topLeft[2], 0, 20);
+    EXPECT_NEAR(bottomRight[0], 255, 20);
+    EXPECT_NEAR(bottomRight[2], 252, 20);
+    EXPECT_EQ(bottomRight[3], 255);
+}
+
+TEST(ImageDecoders, GreyProgressiveJpegDecodesToGreyRgba) {
+    Image image;
+    std::string error;
+    ASSERT_TRUE(ReadImage(kData + "image_small_grey_progressive.jpg", image, &error)) << error;
+    ASSERT_EQ(image.width, 16);
+    const uint8_t *p = image.At(8, 3);
+    EXPECT_NEAR(p[0], 8 * 17, 10);
+    EXPECT_EQ(p[0], p[1]);
+    EXPECT_EQ(p[1], p[2]);
+    EXPECT_EQ(p[3], 255);
+}
+
+TEST(ImageDecoders, SixteenBitPngKeepsItsValuesScaledTo8Bits) {
+    // top row 0x8080 grey, bottom row (0xffff, 0, 0x4040): plain scaling, as stb gave, no gamma change
+    Image image;
+    std::string error;
+    ASSERT_TRUE(ReadImage(kData + "image_rgb_16bit.png", image, &error)) << error;
+    ASSERT_EQ(image.width, 4);
+    ASSERT_EQ(image.height, 2);
+    EXPECT_NEAR(image.At(1, 1)[0], 128, 1);
+    EXPECT_NEAR(image.At(1, 0)[0], 255, 1);
+    EXPECT_NEAR(image.At(1, 0)[1], 0, 1);
+    EXPECT_NEAR(image.At(1, 0)[2], 64, 1);
+    EXPECT_EQ(image.At(1, 0)[3], 255);
+}
+
+TEST(ImageDecoders, JpegWhoseHuffmanCountsOverrunTheTableIsRefused) {
+    // 9 bytes whose DHT counts add up to 510 codes: Debian 12's stb writes past its 257-entry
+    // table on it (upstream stb issue 1291) and says only "bad code lengths"
+    std::string error = Refusal("bad/image_jpeg_huffman_overflow.jpg");
+    EXPECT_NE(error.find("JPEG data is corrupt"), std::string::npos) << error;
+    EXPECT_EQ(error.find("bad code lengths"), std::string::npos) << error;
+}
+
+TEST(ImageDecoders, MalformedJpegsAreRefusedInWords) {
+    EXPECT_NE(Refusal("bad/image_jpeg_truncated.jpg").find("JPEG data is corrupt"), std::string::npos);
+    EXPECT_NE(Refusal("bad/image_jpeg_only_start.jpg").find("JPEG data is corrupt"), std::string::npos);
+    std::string huge = Refusal("bad/image_jpeg_huge_header.jpg");  // 65000 x 65000 declared
+    EXPECT_NE(huge.find("65000 x 65000"), std::string::npos) << huge;
+    EXPECT_NE(huge.find("limit"), std::string::npos) << huge;
+}
+
+TEST(ImageDecoders, MalformedPngsAreRefusedInWords) {
+    for (const char *name :
+         {"bad/image_png_truncated.png", "bad/image_png_bad_crc.png", "bad/image_png_bad_deflate.png"})
+        EXPECT_NE(Refusal(name).find("PNG data is corrupt: "), std::string::npos) << name;
+    std::string huge = Refusal("bad/image_png_huge_header.png");
+    EXPECT_NE(huge.find("12000 x 12000"), std::string::npos) << huge;
+}
