@@ -188,9 +188,12 @@ bool DecodePng(const std::string &bytes, Image &image, std::string &why) {
     return true;
 }
 
-// Whether bytes start with the given signature.
-bool StartsWith(const std::string &bytes, const char *signature, size_t n) {
-    return bytes.size() >= n && std::memcmp(bytes.data(), signature, n) == 0;
+// Whether stb would take bytes for a JPEG: it skips any run of 0xFF fill bytes before the start
+// marker 0xD8, so "FF FF D8" is one for stb (though not for libjpeg, which says so in words).
+bool LooksLikeJpeg(const std::string &bytes) {
+    size_t i = 0;
+    while (i < bytes.size() && (unsigned char)bytes[i] == 0xFF) i++;
+    return i > 0 && i < bytes.size() && (unsigned char)bytes[i] == 0xD8;
 }
 
 // Decodes the other formats (BMP, TGA, ...) with stb into bottom-up RGBA; false with *why.
@@ -226,11 +229,11 @@ bool ReadImage(const std::string &path, Image &image, std::string *error) {
     bool ok = false;
     if (bytes.empty()) {
         why = "the file is empty";
-    } else if (StartsWith(bytes, "\xFF\xD8\xFF", 3)) {
+    } else if (LooksLikeJpeg(bytes)) {
         Image decoded;
         ok = DecodeJpeg(bytes, decoded, why);
         if (ok) image = std::move(decoded);
-    } else if (StartsWith(bytes, "\x89PNG\r\n\x1A\n", 8)) {
+    } else if (bytes.compare(0, 8, "\x89PNG\r\n\x1A\n", 8) == 0) {
         Image decoded;
         ok = DecodePng(bytes, decoded, why);
         if (ok) image = std::move(decoded);

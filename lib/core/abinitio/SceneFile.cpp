@@ -65,7 +65,8 @@ void RemoveStaleTemporaries(const std::filesystem::path &target) {
 }
 
 // Splits a line into words: runs of non-blanks, or quoted strings (with \" and \\); false with *why on
-// an unterminated quote or a control character inside one (a newline cannot be in a line anyway).
+// an unterminated quote or a control character in a word, quoted or not (a newline cannot be in a
+// line anyway).
 bool Words(const std::string &line, std::vector<std::string> &words, std::vector<bool> &quoted,
            std::string *why) {
     size_t i = 0, n = line.size();
@@ -87,7 +88,13 @@ bool Words(const std::string &line, std::vector<std::string> &words, std::vector
             i++;
             quoted.push_back(true);
         } else {
-            while (i < n && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') w += line[i++];
+            for (; i < n && line[i] != ' ' && line[i] != '\t' && line[i] != '\r'; i++) {
+                // refused here too, or a scene would read that could not be saved (Write refuses them)
+                if (ControlCharacter(line[i]))
+                    return *why = "control character (code " + std::to_string(int(line[i])) + ") in a word",
+                           false;
+                w += line[i];
+            }
             quoted.push_back(false);
         }
         words.push_back(w);
