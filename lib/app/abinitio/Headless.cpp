@@ -197,10 +197,17 @@ bool RenderDemo(const RenderRequest &request, RenderResult &result, std::string 
         if (!runner.Start(*info, request.variant, request.width, request.height, error)) {
             ok = false;
         } else {
-            // A frame before each event, as a real loop would draw, so demos see consistent state.
+            // A frame before each event, as a real loop would draw, so demos see consistent state;
+            // events within 1 ms of the last frame arrive together, as a real loop delivers all that
+            // came since its last frame (so a million-event script does not draw a million frames).
+            bool drawn = false;
+            double frameTime = 0;
             for (const Event &e : request.events) {
                 if (e.time > request.time) break;
-                runner.Display(e.time);
+                if (!drawn || e.time - frameTime >= 0.001) {
+                    runner.Display(e.time);
+                    drawn = true, frameTime = e.time;
+                }
                 runner.Dispatch(e);
             }
             runner.Display(request.time);

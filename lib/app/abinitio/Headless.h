@@ -53,8 +53,9 @@ struct RenderResult {
     int glErrors = 0;
 };
 
-// Renders a demo headless: Init, a frame at each event time with the events delivered in order,
-// then the frame at request.time. False with *error (unknown id or variant, no GL, failed Init).
+// Renders a demo headless: Init, a frame at each event time with the events delivered in order
+// (events less than 1 ms after a frame share it, as in a 1000 Hz loop), then the frame at
+// request.time. False with *error (unknown id or variant, no GL, failed Init).
 bool RenderDemo(const RenderRequest &request, RenderResult &result, std::string *error);
 
 }  // namespace abinitio
