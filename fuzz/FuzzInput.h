@@ -13,8 +13,10 @@ namespace abinitio::fuzz {
 // and returns its path; ext keeps readers that look at the name (STL, images) on their usual path.
 inline std::string InputFile(const uint8_t *data, size_t size, const char *ext) {
     static const std::string path = [&] {
+        // memory-backed /dev/shm when there is one: a disk-backed /tmp costs milliseconds a file
         const char *dir = std::getenv("TMPDIR");
-        return std::string(dir && *dir ? dir : "/tmp") + "/abinitio_fuzz_" + std::to_string(getpid()) + ext;
+        std::string folder = dir && *dir ? dir : access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
+        return folder + "/abinitio_fuzz_" + std::to_string(getpid()) + ext;
     }();
     FILE *file = std::fopen(path.c_str(), "wb");
     if (!file) std::abort();  // nothing fuzzed is worth a silent pass

@@ -11,6 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         fuzz::Check(!error.empty(), "failed without a message");
         return 0;
     }
-    for (size_t i = 1; i < events.size(); i++) fuzz::Check(!(events[i].time < events[i - 1].time), "not sorted");
+    for (size_t i = 1; i < events.size(); i++)
+        fuzz::Check(!(events[i].time < events[i - 1].time), "not sorted");
     return 0;
 }

@@ -15,7 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         return 0;
     }
     for (const int3 &t : triangles)
-        for (int i = 0; i < 3; i++) fuzz::Check(t[i] >= 0 && size_t(t[i]) < points.size(), "index out of range");
+        for (int i = 0; i < 3; i++)
+            fuzz::Check(t[i] >= 0 && size_t(t[i]) < points.size(), "index out of range");
     fuzz::Check(normals.empty() || normals.size() == points.size(), "normals not one per point");
     fuzz::Check(uvs.empty() || uvs.size() == points.size(), "uvs not one per point");
     return 0;

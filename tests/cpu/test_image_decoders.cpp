@@ -1,7 +1,9 @@
 // JPEG and PNG decoding through libjpeg-turbo and libpng: good files decode to the right pixels,
 // malformed ones (tests/data/bad/image_*) are refused with one message naming the file and the problem.
 #include <gtest/gtest.h>
+#include <stb/stb_image.h>
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "abinitio/Image.h"
@@ -87,4 +89,28 @@ TEST(ImageDecoders, MalformedPngsAreRefusedInWords) {
         EXPECT_NE(Refusal(name).find("PNG data is corrupt: "), std::string::npos) << name;
     std::string huge = Refusal("bad/image_png_huge_header.png");
     EXPECT_NE(huge.find("12000 x 12000"), std::string::npos) << huge;
+}
+
+TEST(ImageDecoders, AssetImagesDecodeAsStbDecodedThem) {
+    // the textures the demos and goldens use: PNGs bit for bit, JPEGs within a few levels (two
+    // decoders' rounding in the inverse DCT and chroma upsampling)
+    for (const char *name : {"meshes/spot/spot_texture.png", "textures/chelsea.png", "textures/uvtest.png",
+                             "textures/earth/land_shallow_topo_2048.jpg"}) {
+        std::string path = ABINITIO_SOURCE_DIR "/assets/" + std::string(name), error;
+        Image image;
+        ASSERT_TRUE(ReadImage(path, image, &error)) << error;
+        int w = 0, h = 0, n = 0;
+        uint8_t *stb = stbi_load(path.c_str(), &w, &h, &n, 4);
+        ASSERT_TRUE(stb) << name;
+        ASSERT_EQ(image.width, w);
+        ASSERT_EQ(image.height, h);
+        int worst = 0;
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++)
+                for (int c = 0; c < 4; c++)
+                    worst = std::max(worst,
+                                     std::abs(image.At(x, h - 1 - y)[c] - stb[(size_t(y) * w + x) * 4 + c]));
+        stbi_image_free(stb);
+        EXPECT_LE(worst, std::string(name).ends_with(".png") ? 0 : 4) << name;
+    }
 }
