@@ -19,11 +19,12 @@ launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="${CXX:-g++}" \
   -DCMAKE_CXX_FLAGS="$FLAGS" -DCMAKE_EXE_LINKER_FLAGS="$FLAGS" -DABINITIO_BENCH=OFF "${launcher[@]}" >/dev/null
-cmake --build "$BUILD" -j "$(nproc)" --target cpu_tests gl_tests abinitio >&2
-
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# the CPU tests first (a small build), so a finding there is reported before the long GL build
+cmake --build "$BUILD" -j "$(nproc)" --target cpu_tests >&2
 echo "sanitize.sh: CPU tests (ASan, UBSan, LeakSanitizer)" >&2
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" ctest --test-dir "$BUILD" -L cpu -j "$(nproc)" --output-on-failure
+cmake --build "$BUILD" -j "$(nproc)" --target gl_tests abinitio >&2
 if [[ "${ABINITIO_SANITIZE_ALL_GL:-0}" == 1 ]]; then
   echo "sanitize.sh: all GL tests (ASan, UBSan)" >&2
   ASAN_OPTIONS="detect_leaks=0" ctest --test-dir "$BUILD" -L gl -j "$(nproc)" --output-on-failure
