@@ -45,3 +45,13 @@ TEST(FuzzRegressions, JpegStartAfterFillBytesGoesToLibjpegNotStb) {
     EXPECT_FALSE(ReadImage(path, image, &error));
     EXPECT_NE(error.find(path + ": its JPEG data is corrupt: Not a JPEG file"), std::string::npos) << error;
 }
+
+TEST(FuzzRegressions, TgaDeclaringMorePixelsThanItHoldsIsRefusedBeforeDecoding) {
+    // fuzz_image: 74 bytes whose header declares millions of run-length pixels, decoded for seconds
+    // into a quarter of a gigabyte
+    Image image;
+    std::string error, path = kDir + "image_tga_declaring_more_pixels_than_it_holds.tga";
+    EXPECT_FALSE(ReadImage(path, image, &error));
+    EXPECT_NE(error.find(path + ": its header declares "), std::string::npos) << error;
+    EXPECT_NE(error.find("more than a file of 74 bytes can hold"), std::string::npos) << error;
+}

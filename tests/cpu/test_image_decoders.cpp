@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <fstream>
 
 #include "abinitio/Image.h"
 
@@ -113,4 +114,21 @@ TEST(ImageDecoders, AssetImagesDecodeAsStbDecodedThem) {
         stbi_image_free(stb);
         EXPECT_LE(worst, std::string(name).ends_with(".png") ? 0 : 4) << name;
     }
+}
+
+TEST(ImageDecoders, TgaAndBmpAreReadButNotStbsOtherFormats) {
+    std::string dir = testing::TempDir(), error;
+    // a 2 x 1 uncompressed 24-bit TGA, bottom row first: blue-green-red bytes
+    std::string tga = {0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 0, 1, 0, 24, 0};
+    tga += std::string{char(255), 0, 0, 0, 0, char(255)};
+    std::ofstream(dir + "abinitio_small.tga", std::ios::binary) << tga;
+    Image image;
+    ASSERT_TRUE(ReadImage(dir + "abinitio_small.tga", image, &error)) << error;
+    ASSERT_EQ(image.width, 2);
+    EXPECT_EQ(image.At(0, 0)[2], 255);  // blue
+    EXPECT_EQ(image.At(1, 0)[0], 255);  // red
+    std::ofstream(dir + "abinitio_small.gif", std::ios::binary) << "GIF89a\x01\x00\x01\x00\x00\x00\x00;";
+    EXPECT_FALSE(ReadImage(dir + "abinitio_small.gif", image, &error));
+    EXPECT_NE(error.find(": it is a GIF image (PNG, JPEG, BMP and TGA are read)"), std::string::npos)
+        << error;
 }

@@ -46,7 +46,7 @@ std::string DecodeFailureInWords(const char *reason) {
     else if (stb == "outofdata" || stb.find("truncated") != std::string::npos || stb == "bad file")
         words = "the file ends before its image data does (truncated?)";
     else if (stb == "unknown image type")
-        words = "it is not an image this reader knows (PNG, JPEG, BMP, TGA, GIF, PSD, HDR, PIC or PNM)";
+        words = "it is not an image this reader knows (PNG, JPEG, BMP or TGA)";
     else if (stb == "too large")
         words = "its header declares an image too large to decode";
     else
@@ -196,15 +196,38 @@ bool LooksLikeJpeg(const std::string &bytes) {
     return i > 0 && i < bytes.size() && (unsigned char)bytes[i] == 0xD8;
 }
 
-// Decodes the other formats (BMP, TGA, ...) with stb into bottom-up RGBA; false with *why.
+// The name of a format stb reads but ReadImage does not (GIF, PSD, HDR, PIC, PNM), or null: textures
+// come as PNG, JPEG, BMP or TGA, and each further decoder is more code for a hostile file to reach.
+const char *RefusedFormat(const std::string &bytes) {
+    static const std::pair<const char *, const char *> signatures[] = {{"GIF8", "GIF"},
+                                                                       {"8BPS", "PSD"},
+                                                                       {"#?RADIANCE", "HDR"},
+                                                                       {"#?RGBE", "HDR"},
+                                                                       {"\x53\x80\xF6\x34", "PIC"},
+                                                                       {"P5", "PNM"},
+                                                                       {"P6", "PNM"}};
+    for (auto [signature, name] : signatures)
+        if (bytes.compare(0, std::strlen(signature), signature) == 0) return name;
+    return nullptr;
+}
+
+// Decodes BMP and TGA with stb into bottom-up RGBA; false with *why.
 bool DecodeWithStb(const std::string &bytes, Image &image, std::string &why) {
     if (bytes.size() > size_t(INT32_MAX)) return why = "the file is too large", false;
+    if (const char *format = RefusedFormat(bytes))
+        return why = std::string("it is a ") + format + " image (PNG, JPEG, BMP and TGA are read)", false;
     auto *buffer = reinterpret_cast<const stbi_uc *>(bytes.data());
     int w = 0, h = 0, n = 0;
     if (!stbi_info_from_memory(buffer, int(bytes.size()), &w, &h, &n))
         return why = DecodeFailureInWords(stbi_failure_reason()), false;
     why = SizeProblem(w, h);
     if (!why.empty()) return false;
+    // stb's BMPs are uncompressed (8 pixels a byte at most), TGA's run-length packets hold at most
+    // 128 pixels in 2 bytes: a header declaring more would have a tiny file decode into up to 256 MB
+    if ((long long)w * h > 64 * (long long)bytes.size())
+        return why = "its header declares " + std::to_string(w) + " x " + std::to_string(h) +
+                     " pixels, more than a file of " + std::to_string(bytes.size()) + " bytes can hold",
+               false;
     uint8_t *data = stbi_load_from_memory(buffer, int(bytes.size()), &w, &h, &n, 4);
     if (!data) return why = DecodeFailureInWords(stbi_failure_reason()), false;
     image = Image(w, h);
@@ -219,7 +242,7 @@ bool DecodeWithStb(const std::string &bytes, Image &image, std::string &why) {
 bool ReadImage(const std::string &path, Image &image, std::string *error) {
     // The file is read first (refusing a folder, FIFO or device without blocking), then decoded from
     // memory, so no decoder opens anything itself. JPEG and PNG, the formats of most hostile files,
-    // go to libjpeg-turbo and libpng, which are maintained for such input; stb reads the rest.
+    // go to libjpeg-turbo and libpng, which are maintained for such input; stb reads BMP and TGA.
     std::string bytes;
     std::string why;
     if (!ReadTextFile(path, bytes, &why, kMaxImageFileBytes)) {
