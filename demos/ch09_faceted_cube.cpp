@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "abinitio/Camera.h"
+#include "abinitio/CameraControl.h"
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
 #include "kit/Cube.h"
@@ -149,18 +150,15 @@ public:
             xOffset = x >= Width() / 2 ? float(Width() / 2) : 0;
             camera.SetSpeed(2 * std::abs(camera.GetTran().z) * std::tan(Radians(camera.GetFOV() / 2)) /
                             float(Height()));
-            camera.MouseDown(x - xOffset, y, mods & ModShift, mods & ModControl);
-        } else
-            camera.MouseUp();
+        }
+        CameraButton(camera, x - xOffset, y, button, down, mods);
     }
 
     // Drag rotates (arcball, level horizon); shift-drag translates.
-    void MouseMove(float x, float y, int mods) override {
-        if (camera.down) camera.MouseDrag(x - xOffset, y, mods & ModShift);
-    }
+    void MouseMove(float x, float y, int mods) override { CameraMove(camera, x - xOffset, y, mods); }
 
     // Dolly (shift: roll about the view axis).
-    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void MouseWheel(float spin, int mods) override { CameraWheel(camera, spin, mods); }
 
     // F / shift-F: field of view; S / shift-S: z stretch.
     void Key(int key, int mods) override {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "abinitio/Camera.h"
+#include "abinitio/CameraControl.h"
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
 
@@ -146,15 +147,10 @@ public:
     }
     // Both halves share one camera, so a drag in the right half is taken relative to that half.
     void MouseButton(float x, float y, int button, bool down, int mods) override {
-        if (down)
-            camera.MouseDown(LocalX(x), y, mods & ModShift, mods & ModControl, button == MouseRight);
-        else
-            camera.MouseUp();
+        CameraButton(camera, LocalX(x), y, button, down, mods);
     }
-    void MouseMove(float x, float y, int mods) override {
-        if (camera.down) camera.MouseDrag(LocalX(x), y, mods & ModShift);
-    }
-    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void MouseMove(float x, float y, int mods) override { CameraMove(camera, LocalX(x), y, mods); }
+    void MouseWheel(float spin, int mods) override { CameraWheel(camera, spin, mods); }
     void Key(int key, int mods) override {
         if (key == 'K') exponent = std::clamp(mods & ModShift ? exponent / 2 : exponent * 2, 5.f, 640.f);
     }

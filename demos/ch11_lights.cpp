@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "abinitio/Camera.h"
+#include "abinitio/CameraControl.h"
 #include "abinitio/Demo.h"
 #include "abinitio/Draw.h"
 #include "abinitio/GLObjects.h"
@@ -213,22 +214,17 @@ public:
             return;
         }
         picked = &camera;
-        camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
+        CameraButton(camera, x, y, button, down, mods);
     }
     // Drags whatever the mouse-down picked.
     void MouseMove(float x, float y, int mods) override {
-        if (picked == &camera) camera.MouseDrag(x, y, mods & ModShift);
+        if (picked == &camera) CameraMove(camera, x, y, mods);
         if (picked == &magnifier) magnifier.Drag(x, y);
         if (picked && picked != &camera && picked != &magnifier)
             mover.Drag(x, y, camera.modelview, camera.persp, Width(), Height());
     }
     // The wheel moves a selected light along the view (Mover::Wheel); otherwise it dollies the camera.
-    void MouseWheel(float spin, int mods) override {
-        if (mover.IsSet())
-            mover.Wheel(spin, camera.modelview);
-        else
-            camera.MouseWheel(spin, mods & ModShift);
-    }
+    void MouseWheel(float spin, int mods) override { MoverOrCameraWheel(mover, camera, spin, mods); }
     void Key(int key, int) override {
         if (key == 'M') showMagnifier = !showMagnifier;
     }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "abinitio/Camera.h"
+#include "abinitio/CameraControl.h"
 #include "abinitio/Demo.h"
 #include "abinitio/Draw.h"
 #include "abinitio/Embedded.h"
@@ -44,15 +45,10 @@ public:
         for (int n = 0; n < nPoints; n++) Number(points[n], camera.fullview, n, vec3(1, 0, 0), 12);
     }
     void MouseButton(float x, float y, int button, bool down, int mods) override {
-        if (down)
-            camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
-        else
-            camera.MouseUp();
+        CameraButton(camera, x, y, button, down, mods);
     }
-    void MouseMove(float x, float y, int mods) override {
-        if (camera.down) camera.MouseDrag(x, y, mods & ModShift);
-    }
-    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void MouseMove(float x, float y, int mods) override { CameraMove(camera, x, y, mods); }
+    void MouseWheel(float spin, int mods) override { CameraWheel(camera, spin, mods); }
 
 private:
     std::vector<vec3> points;

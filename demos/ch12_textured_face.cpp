@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "abinitio/Camera.h"
+#include "abinitio/CameraControl.h"
 #include "abinitio/Demo.h"
 #include "abinitio/Embedded.h"
 #include "abinitio/GLObjects.h"
@@ -105,15 +106,10 @@ public:
         glBindVertexArray(0);
     }
     void MouseButton(float x, float y, int button, bool down, int mods) override {
-        if (down)
-            camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
-        else
-            camera.MouseUp();
+        CameraButton(camera, x, y, button, down, mods);
     }
-    void MouseMove(float x, float y, int mods) override {
-        if (camera.down) camera.MouseDrag(x, y, mods & ModShift);
-    }
-    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void MouseMove(float x, float y, int mods) override { CameraMove(camera, x, y, mods); }
+    void MouseWheel(float spin, int mods) override { CameraWheel(camera, spin, mods); }
     // Texture alignment (X, Y, S; shift the other way), R reset, T image, U lighting, B back.
     void Key(int key, int mods) override {
         float sign = mods & ModShift ? -1.f : 1.f;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "abinitio/Camera.h"
+#include "abinitio/CameraControl.h"
 #include "abinitio/Demo.h"
 #include "abinitio/Draw.h"
 #include "abinitio/GLObjects.h"
@@ -170,19 +171,14 @@ public:
         }
         mover.Unset();
         picked = &camera;
-        camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
+        CameraButton(camera, x, y, button, down, mods);
     }
     void MouseMove(float x, float y, int mods) override {
-        if (picked == &camera) camera.MouseDrag(x, y, mods & ModShift);
+        if (picked == &camera) CameraMove(camera, x, y, mods);
         if (picked == &light) mover.Drag(x, y, camera.modelview, camera.persp, Width(), Height());
     }
     // The wheel moves a selected light along the view; otherwise it dollies the camera.
-    void MouseWheel(float spin, int mods) override {
-        if (mover.IsSet())
-            mover.Wheel(spin, camera.modelview);
-        else
-            camera.MouseWheel(spin, mods & ModShift);
-    }
+    void MouseWheel(float spin, int mods) override { MoverOrCameraWheel(mover, camera, spin, mods); }
     // D deepens the bumps, shift-D flattens them (a new normal map from the same heights).
     void Key(int key, int mods) override {
         if (key == 'D') SetIncline(mods & ModShift ? incline / 1.25f : incline * 1.25f);

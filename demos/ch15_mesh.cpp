@@ -15,6 +15,7 @@
 #include <string>
 
 #include "abinitio/Camera.h"
+#include "abinitio/CameraControl.h"
 #include "abinitio/Demo.h"
 #include "abinitio/Mesh.h"
 #include "abinitio/Text.h"
@@ -59,15 +60,10 @@ public:
                    genus);
     }
     void MouseButton(float x, float y, int button, bool down, int mods) override {
-        if (down)
-            camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
-        else
-            camera.MouseUp();
+        CameraButton(camera, x, y, button, down, mods);
     }
-    void MouseMove(float x, float y, int mods) override {
-        if (camera.down) camera.MouseDrag(x, y, mods & ModShift);
-    }
-    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void MouseMove(float x, float y, int mods) override { CameraMove(camera, x, y, mods); }
+    void MouseWheel(float spin, int mods) override { CameraWheel(camera, spin, mods); }
     void Key(int key, int) override {
         MeshStyle &s = mesh.style;
         if (key == 'F') s.faceted = !s.faceted;

@@ -23,6 +23,7 @@
 
 #include "abinitio/Assets.h"
 #include "abinitio/Camera.h"
+#include "abinitio/CameraControl.h"
 #include "abinitio/Demo.h"
 #include "abinitio/Mesh.h"
 #include "abinitio/SceneFile.h"
@@ -104,16 +105,13 @@ public:
             status = "picked " + Name(hit);
         } else {
             Unpick();
-            camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
+            CameraButton(camera, x, y, button, down, mods);
         }
     }
     void MouseMove(float x, float y, int mods) override {
-        if (mover.IsDragging())
-            mover.Drag(x, y, camera.modelview, camera.persp, Width(), Height());
-        else if (camera.down)
-            camera.MouseDrag(x, y, mods & ModShift);
+        MoverOrCameraMove(mover, camera, x, y, mods, Width(), Height());
     }
-    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void MouseWheel(float spin, int mods) override { CameraWheel(camera, spin, mods); }
     void Key(int key, int mods) override {
         bool ctrl = mods & ModControl;
         if (key == 'S' && ctrl) Save();

@@ -15,6 +15,7 @@
 
 #include "abinitio/Bezier.h"
 #include "abinitio/Camera.h"
+#include "abinitio/CameraControl.h"
 #include "abinitio/Demo.h"
 #include "abinitio/Draw.h"
 #include "abinitio/Widgets.h"
@@ -81,28 +82,16 @@ public:
     }
     // Press on a control point grabs it; anywhere else starts a camera drag.
     void MouseButton(float x, float y, int button, bool down, int mods) override {
-        if (!down) {
-            mover.Up();
-            camera.MouseUp();
-            return;
-        }
-        picked = Pick(x, y);
-        if (picked >= 0 && button == MouseLeft) {
-            mover.Down(PointAt(picked), x, y, camera.modelview, camera.persp, Width(), Height());
-        } else {
-            mover.Unset();
-            camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
-        }
+        if (down) picked = Pick(x, y);
+        vec3 *point = down && picked >= 0 ? PointAt(picked) : nullptr;
+        MoverOrCameraButton(mover, camera, point, x, y, button, down, mods, Width(), Height());
     }
     // Drags the grabbed point (then restores C2 in the c2 variant) or the camera.
     void MouseMove(float x, float y, int mods) override {
-        if (mover.IsDragging()) {
-            mover.Drag(x, y, camera.modelview, camera.persp, Width(), Height());
-            if (NumCurves() == 2) JoinC2(curves[0], curves[1], picked);
-        } else if (camera.down)
-            camera.MouseDrag(x, y, mods & ModShift);
+        if (MoverOrCameraMove(mover, camera, x, y, mods, Width(), Height()) && NumCurves() == 2)
+            JoinC2(curves[0], curves[1], picked);
     }
-    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void MouseWheel(float spin, int mods) override { CameraWheel(camera, spin, mods); }
     void Key(int key, int) override {
         if (key == 'R') Reset();
     }

@@ -17,6 +17,7 @@
 
 #include "abinitio/Bezier.h"
 #include "abinitio/Camera.h"
+#include "abinitio/CameraControl.h"
 #include "abinitio/Demo.h"
 #include "abinitio/Draw.h"
 #include "abinitio/Text.h"
@@ -95,15 +96,12 @@ public:
                 mover.Down(&p, x, y, camera.modelview, camera.persp, Width(), Height());
                 return;
             }
-        camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
+        CameraButton(camera, x, y, button, down, mods);
     }
     void MouseMove(float x, float y, int mods) override {
-        if (mover.IsDragging())
-            mover.Drag(x, y, camera.modelview, camera.persp, Width(), Height());
-        else if (camera.down)
-            camera.MouseDrag(x, y, mods & ModShift);
+        MoverOrCameraMove(mover, camera, x, y, mods, Width(), Height());
     }
-    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void MouseWheel(float spin, int mods) override { CameraWheel(camera, spin, mods); }
     void Key(int key, int) override {
         if (key == 'R') Reset();
     }

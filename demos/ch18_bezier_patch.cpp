@@ -18,6 +18,7 @@
 
 #include "abinitio/BezierPatch.h"
 #include "abinitio/Camera.h"
+#include "abinitio/CameraControl.h"
 #include "abinitio/Demo.h"
 #include "abinitio/Draw.h"
 #include "abinitio/Texture.h"  // FindAsset
@@ -102,28 +103,14 @@ public:
     }
     // Press on a control point grabs it; anywhere else starts a camera drag.
     void MouseButton(float x, float y, int button, bool down, int mods) override {
-        if (!down) {
-            mover.Up();
-            camera.MouseUp();
-            return;
-        }
-        vec3 *picked = VariantIs("teapot") ? nullptr : Pick(x, y);
-        if (picked && button == MouseLeft) {
-            mover.Down(picked, x, y, camera.modelview, camera.persp, Width(), Height());
-        } else {
-            mover.Unset();
-            camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
-        }
+        vec3 *picked = down && !VariantIs("teapot") ? Pick(x, y) : nullptr;
+        MoverOrCameraButton(mover, camera, picked, x, y, button, down, mods, Width(), Height());
     }
     // Drags the grabbed point (and re-fills the vertex buffer) or the camera.
     void MouseMove(float x, float y, int mods) override {
-        if (mover.IsDragging()) {
-            mover.Drag(x, y, camera.modelview, camera.persp, Width(), Height());
-            SetVertices();
-        } else if (camera.down)
-            camera.MouseDrag(x, y, mods & ModShift);
+        if (MoverOrCameraMove(mover, camera, x, y, mods, Width(), Height())) SetVertices();
     }
-    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void MouseWheel(float spin, int mods) override { CameraWheel(camera, spin, mods); }
     void Key(int key, int) override {
         if (key == 'R') Reset();
         if (key == '=' || key == Key::KeypadAdd) res = std::min(64, res * 2), SetVertices();

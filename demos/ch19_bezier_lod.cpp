@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "abinitio/Camera.h"
+#include "abinitio/CameraControl.h"
 #include "abinitio/Demo.h"
 #include "abinitio/Magnifier.h"
 #include "kit/GpuBezier.h"
@@ -77,20 +78,17 @@ public:
             magnifier.Display(int2(10, Height() - magnifier.displaySize.i2 - 10), Width(), Height());
     }
     void MouseButton(float x, float y, int button, bool down, int mods) override {
-        if (!down) {
-            camera.MouseUp();
-            dragMagnifier = false;
-        } else if (VariantIs("magnifier") && magnifier.Hit(x, y)) {
-            dragMagnifier = true;
+        dragMagnifier = down && VariantIs("magnifier") && magnifier.Hit(x, y);
+        if (dragMagnifier)
             magnifier.Down(x, y);
-        } else
-            camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
+        else
+            CameraButton(camera, x, y, button, down, mods);
     }
     void MouseMove(float x, float y, int mods) override {
         if (dragMagnifier) magnifier.Drag(x, y);
-        if (camera.down) camera.MouseDrag(x, y, mods & ModShift);
+        CameraMove(camera, x, y, mods);
     }
-    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void MouseWheel(float spin, int mods) override { CameraWheel(camera, spin, mods); }
     void Key(int key, int) override {
         bool finer = key == '=' || key == Key::KeypadAdd, coarser = key == '-' || key == Key::KeypadSubtract;
         if (VariantIs("subquads")) {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "abinitio/Camera.h"
+#include "abinitio/CameraControl.h"
 #include "abinitio/Demo.h"
 #include "kit/GpuBezier.h"
 
@@ -74,15 +75,10 @@ public:
         status = text;
     }
     void MouseButton(float x, float y, int button, bool down, int mods) override {
-        if (down)
-            camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
-        else
-            camera.MouseUp();
+        CameraButton(camera, x, y, button, down, mods);
     }
-    void MouseMove(float x, float y, int mods) override {
-        if (camera.down) camera.MouseDrag(x, y, mods & ModShift);
-    }
-    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void MouseMove(float x, float y, int mods) override { CameraMove(camera, x, y, mods); }
+    void MouseWheel(float spin, int mods) override { CameraWheel(camera, spin, mods); }
     void Key(int key, int) override {
         if (key == '=' || key == Key::KeypadAdd) level = std::min(64, level * 2);
         if (key == '-' || key == Key::KeypadSubtract) level = std::max(2, level / 2);

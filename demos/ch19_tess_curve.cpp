@@ -11,6 +11,7 @@
 #include <string>
 
 #include "abinitio/Camera.h"
+#include "abinitio/CameraControl.h"
 #include "abinitio/Demo.h"
 #include "abinitio/Draw.h"
 #include "abinitio/GLObjects.h"
@@ -64,9 +65,7 @@ public:
         if (!program) return Fail("cannot build the tessellation program");
         vao.Create();  // core profile draws need a vertex array, even with no attributes
         glBindVertexArray(0);
-        GLuint q = 0;
-        glGenQueries(1, &q);
-        query.Reset(q);
+        query.Create();
         std::copy(std::begin(kPoints), std::end(kPoints), pts);
         return true;
     }
@@ -101,26 +100,15 @@ public:
     }
     // A control point under the mouse goes to the Mover, otherwise the camera takes the drag.
     void MouseButton(float x, float y, int button, bool down, int mods) override {
-        if (!down) {
-            mover.Up();
-            camera.MouseUp();
-            return;
-        }
+        vec3 *picked = nullptr;
         for (vec3 &p : pts)
-            if (button == MouseLeft && MouseOver(x, y, p, camera.fullview, Width(), Height())) {
-                mover.Down(&p, x, y, camera.modelview, camera.persp, Width(), Height());
-                return;
-            }
-        mover.Unset();
-        camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
+            if (down && !picked && MouseOver(x, y, p, camera.fullview, Width(), Height())) picked = &p;
+        MoverOrCameraButton(mover, camera, picked, x, y, button, down, mods, Width(), Height());
     }
     void MouseMove(float x, float y, int mods) override {
-        if (mover.IsDragging())
-            mover.Drag(x, y, camera.modelview, camera.persp, Width(), Height());
-        else if (camera.down)
-            camera.MouseDrag(x, y, mods & ModShift);
+        MoverOrCameraMove(mover, camera, x, y, mods, Width(), Height());
     }
-    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void MouseWheel(float spin, int mods) override { CameraWheel(camera, spin, mods); }
     // The resolution keys: - and =, shift halves or doubles.
     void Key(int key, int mods) override {
         bool shift = mods & ModShift;

@@ -12,6 +12,7 @@
 #include <cstdio>
 
 #include "abinitio/Camera.h"
+#include "abinitio/CameraControl.h"
 #include "abinitio/Demo.h"
 #include "abinitio/Draw.h"
 #include "abinitio/Widgets.h"
@@ -71,27 +72,14 @@ public:
     }
     // Press on a control point grabs it; anywhere else starts a camera drag.
     void MouseButton(float x, float y, int button, bool down, int mods) override {
-        if (!down) {
-            mover.Up();
-            camera.MouseUp();
-            return;
-        }
-        vec3 *picked = Pick(x, y);
-        if (picked && button == MouseLeft) {
-            mover.Down(picked, x, y, camera.modelview, camera.persp, Width(), Height());
-        } else {
-            mover.Unset();
-            camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
-        }
+        vec3 *picked = down ? Pick(x, y) : nullptr;
+        MoverOrCameraButton(mover, camera, picked, x, y, button, down, mods, Width(), Height());
     }
     // Drags the grabbed point (the next frame sends it as a uniform) or the camera.
     void MouseMove(float x, float y, int mods) override {
-        if (mover.IsDragging())
-            mover.Drag(x, y, camera.modelview, camera.persp, Width(), Height());
-        else if (camera.down)
-            camera.MouseDrag(x, y, mods & ModShift);
+        MoverOrCameraMove(mover, camera, x, y, mods, Width(), Height());
     }
-    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void MouseWheel(float spin, int mods) override { CameraWheel(camera, spin, mods); }
     void Key(int key, int) override {
         if (key == 'R') Reset();
         if (key == '=' || key == Key::KeypadAdd) level = std::min(64, level * 2);

@@ -21,6 +21,7 @@
 #include <string>
 
 #include "abinitio/Camera.h"
+#include "abinitio/CameraControl.h"
 #include "abinitio/Demo.h"
 #include "abinitio/Events.h"
 #include "abinitio/GLObjects.h"
@@ -141,9 +142,7 @@ public:
         }
         vao.Create();  // core profile draws need a vertex array, even with no attributes
         glBindVertexArray(0);
-        GLuint q = 0;
-        glGenQueries(1, &q);
-        query.Reset(q);
+        query.Create();
         VariantChanged();
         return true;
     }
@@ -186,15 +185,10 @@ public:
         DrawPatch();
     }
     void MouseButton(float x, float y, int button, bool down, int mods) override {
-        if (down)
-            camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
-        else
-            camera.MouseUp();
+        CameraButton(camera, x, y, button, down, mods);
     }
-    void MouseMove(float x, float y, int mods) override {
-        if (camera.down) camera.MouseDrag(x, y, mods & ModShift);
-    }
-    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void MouseMove(float x, float y, int mods) override { CameraMove(camera, x, y, mods); }
+    void MouseWheel(float spin, int mods) override { CameraWheel(camera, spin, mods); }
     // The level keys (- and =, shift halves or doubles, kept in 1..64), W wireframe, B bump map.
     void Key(int key, int mods) override {
         bool shift = mods & ModShift;

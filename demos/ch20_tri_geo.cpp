@@ -12,6 +12,7 @@
 #include <string>
 
 #include "abinitio/Camera.h"
+#include "abinitio/CameraControl.h"
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
 #include "abinitio/Text.h"
@@ -98,13 +99,10 @@ public:
         vbo.Create(GL_ARRAY_BUFFER, points, sizeof(points));
         VertexAttribPointer(program, "point", 3, 0, size_t(0));
         glBindVertexArray(0);
-        glGenQueries(1, &query);
+        query.Create();
         // From just off the apex (faces are visible only within 19.5 degrees of it): the three new faces.
         camera.SetModelview(Translate(0, 0, -3.5f) * RotateX(6) * RotateY(-8) * RotateZ(20));
         return true;
-    }
-    ~TriGeo() override {
-        if (query) glDeleteQueries(1, &query);
     }
     void Resize(int width, int height) override { camera.Resize(width, height); }
     // Draws the single triangle, counting the primitives the geometry shader makes of it.
@@ -129,21 +127,16 @@ public:
         RenderText(size * .6f, Height() - 1.5f * size, vec3(1, 1, 1), size, "%s", status.c_str());
     }
     void MouseButton(float x, float y, int button, bool down, int mods) override {
-        if (down)
-            camera.MouseDown(x, y, mods & ModShift, mods & ModControl, button == MouseRight);
-        else
-            camera.MouseUp();
+        CameraButton(camera, x, y, button, down, mods);
     }
-    void MouseMove(float x, float y, int mods) override {
-        if (camera.down) camera.MouseDrag(x, y, mods & ModShift);
-    }
-    void MouseWheel(float spin, int mods) override { camera.MouseWheel(spin, mods & ModShift); }
+    void MouseMove(float x, float y, int mods) override { CameraMove(camera, x, y, mods); }
+    void MouseWheel(float spin, int mods) override { CameraWheel(camera, spin, mods); }
 
 private:
     Program program;
     VertexArray vao;
     Buffer vbo;
-    GLuint query = 0;
+    Query query;
     Camera camera{1, 1};  // its view is set in Init
 };
 

@@ -12,6 +12,7 @@
 #include "abinitio/DemoRunner.h"
 #include "abinitio/Headless.h"
 #include "abinitio/Main.h"
+#include "abinitio/RenderTarget.h"
 #include "abinitio/ToolCommands.h"
 #include "abinitio/ToolOptions.h"
 
@@ -58,7 +59,7 @@ bool TimeEntry(Entry &entry, int width, int height, int frames, int samples) {
     }
     const char *renderer = reinterpret_cast<const char *>(glGetString(GL_RENDERER));
     entry.renderer = renderer ? renderer : "?";
-    OffscreenTarget target;
+    RenderTarget target;
     if (!target.Create(width, height, samples, &entry.error)) return false;
     SetDefaultFramebuffer(target.DrawFramebuffer());
     std::vector<double> ms;

@@ -18,6 +18,7 @@
 
 #include "abinitio/DemoRunner.h"
 #include "abinitio/Headless.h"
+#include "abinitio/RenderTarget.h"
 #include "abinitio/VecMat.h"
 #include "kit/Cube.h"
 
@@ -262,7 +263,7 @@ void Overhead(benchmark::State &state, const char *id, BareScene &&bare) {
     }
     std::vector<double> bareTimes, frameworkTimes;
     {
-        OffscreenTarget target;
+        RenderTarget target;
         DemoRunner runner;
         if (!target.Create(size, size, 0, &error)) {
             state.SkipWithError(error.c_str());

@@ -8,6 +8,7 @@
 
 #include "abinitio/DemoRunner.h"
 #include "abinitio/Headless.h"
+#include "abinitio/RenderTarget.h"
 
 using namespace abinitio;
 
@@ -22,7 +23,7 @@ void RayTraceFrame(benchmark::State &state, const std::string &variant) {
         state.SkipWithError(info ? error.c_str() : "no raytrace demo registered");
         return;
     }
-    OffscreenTarget target;
+    RenderTarget target;
     if (!target.Create(size, size, 0, &error)) {
         state.SkipWithError(error.c_str());
         return;

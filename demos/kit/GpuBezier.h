@@ -128,9 +128,7 @@ public:
                 pColor = vec4(min(vec3(1), (.2 + .75 * d) * color + s), 1);
             })";
         program.Reset(LinkProgramViaCode(&vs, lod ? &tcs : nullptr, &tes, nullptr, &ps));
-        GLuint q = 0;
-        glGenQueries(1, &q);
-        query.Reset(q);
+        query.Create();
         vao.Create();
         return program.Id() != 0;
     }

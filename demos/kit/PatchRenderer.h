@@ -43,14 +43,10 @@ public:
         program.Reset(LinkProgramViaCode(&vs, &ps));
         if (!program) return false;
         vao.Create();
-        glGenBuffers(1, &vbo);
-        glGenBuffers(1, &ebo);
+        vbo.Create();
+        ebo.Create();
         glBindVertexArray(0);
         return true;
-    }
-    ~PatchRenderer() {
-        if (vbo) glDeleteBuffers(1, &vbo);
-        if (ebo) glDeleteBuffers(1, &ebo);
     }
     // Writes res x res quads of each patch straight into GPU memory through glMapBuffer (not from
     // within Display, where the GPU may still be reading the buffer). The buffer is (re)allocated
@@ -119,7 +115,7 @@ public:
 private:
     Program program;
     VertexArray vao;
-    GLuint vbo = 0, ebo = 0;
+    Buffer vbo, ebo;
     int res = 0, nPatches = 0, capacity = -1;
     std::vector<GLint> firsts;
     std::vector<GLsizei> counts;

@@ -24,9 +24,7 @@ public:
     void Create() {
         vao.Create();  // core profile draws need a vertex array, even with no attributes
         glBindVertexArray(0);
-        GLuint q = 0;
-        glGenQueries(1, &q);
-        query.Reset(q);
+        query.Create();
     }
     // Draws the patch with program (current); its bool uniform "lines" picks the line colour for the
     // wireframe pass. Returns e.g. "level 32: 2048 triangles", counted on the shaded pass.

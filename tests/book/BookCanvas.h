@@ -9,6 +9,7 @@
 #include "abinitio/Draw.h"
 #include "abinitio/Headless.h"
 #include "abinitio/Image.h"
+#include "abinitio/RenderTarget.h"
 
 namespace bookcanvas {
 
@@ -21,8 +22,7 @@ public:
         height = h;
         if (!abinitio::MakeHeadlessContextCurrent(abinitio::Profile::Core, why)) return false;
         if (!target.Create(w, h, 0, why)) return false;
-        glBindFramebuffer(GL_FRAMEBUFFER, target.DrawFramebuffer());
-        glViewport(0, 0, w, h);
+        target.Bind();
         abinitio::SetDrawViewport(w, h);  // as a window's resize callback would, for Draw's pixel sizes
         glClearColor(0, 0, 0, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -32,7 +32,7 @@ public:
     int width = 0, height = 0;
 
 private:
-    abinitio::OffscreenTarget target;
+    abinitio::RenderTarget target;
 };
 
 // Channels 0..255 of pixel (x, y), y from the bottom.

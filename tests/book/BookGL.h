@@ -9,41 +9,28 @@
 #include "GLXtras.h"
 #include "abinitio/Demo.h"
 #include "abinitio/Headless.h"
+#include "abinitio/RenderTarget.h"
 
 namespace booktest {
 
 using Profile = abinitio::Profile;
 
-// An RGBA8 colour and 24-bit depth framebuffer, bound for drawing and reading, viewport set to it.
+// An RGBA8 colour and depth framebuffer, bound for drawing and reading, viewport set to it.
 class Target {
 public:
     Target(int width, int height) : width(width), height(height) {
-        glGenFramebuffers(1, &fbo);
-        glGenRenderbuffers(1, &color);
-        glGenRenderbuffers(1, &depth);
-        glBindRenderbuffer(GL_RENDERBUFFER, color);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-        glBindRenderbuffer(GL_RENDERBUFFER, depth);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
-        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
-        glViewport(0, 0, width, height);
+        target.Create(width, height);
+        target.Bind();
     }
     Target(const Target &) = delete;
     Target &operator=(const Target &) = delete;
-    ~Target() {
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        glDeleteFramebuffers(1, &fbo);
-        glDeleteRenderbuffers(1, &color);
-        glDeleteRenderbuffers(1, &depth);
-    }
+    ~Target() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
     // True when the framebuffer can be drawn into.
-    bool Complete() const { return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE; }
+    bool Complete() const { return bool(target); }
     int width, height;
 
 private:
-    GLuint fbo = 0, color = 0, depth = 0;
+    abinitio::RenderTarget target;
 };
 
 // A pixel (x, y from the lower left) as 0..255 channels.

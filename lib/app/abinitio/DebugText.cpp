@@ -42,10 +42,8 @@ bool DebugText::Build() {
     program.Reset(LinkProgramViaCode(&vertexShader, &pixelShader));
     if (!program) return false;
     vao.Create();
-    GLuint ids[2];
-    glGenBuffers(2, ids);
-    vbo.Reset(ids[0]);
-    ebo.Reset(ids[1]);
+    vbo.Create();
+    ebo.Create();
     return true;
 }
 

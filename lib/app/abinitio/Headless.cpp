@@ -2,9 +2,6 @@
 
 #include <epoxy/egl.h>
 
-#include <algorithm>
-#include <cstdio>
-
 #include "abinitio/ContextResources.h"
 #include "abinitio/DemoRunner.h"
 
@@ -104,74 +101,6 @@ void ReleaseHeadlessContexts() {
     sharedDisplay = EGL_NO_DISPLAY;
 }
 
-OffscreenTarget::~OffscreenTarget() { Destroy(); }
-
-void OffscreenTarget::Destroy() {
-    GLuint fbos[] = {fbo, msaaFbo}, rbos[] = {color, depth, msaaColor, msaaDepth};
-    if (fbo || msaaFbo) glDeleteFramebuffers(2, fbos);
-    if (color || msaaColor) glDeleteRenderbuffers(4, rbos);
-    fbo = color = depth = msaaFbo = msaaColor = msaaDepth = 0;
-}
-
-// Makes a framebuffer with colour and depth renderbuffers of the given sample count.
-static void MakeFramebuffer(int w, int h, int samples, GLuint &fbo, GLuint &color, GLuint &depth) {
-    glGenFramebuffers(1, &fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glGenRenderbuffers(1, &color);
-    glBindRenderbuffer(GL_RENDERBUFFER, color);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-    glGenRenderbuffers(1, &depth);
-    glBindRenderbuffer(GL_RENDERBUFFER, depth);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, w, h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
-}
-
-bool OffscreenTarget::Create(int w, int h, int requestedSamples, std::string *error) {
-    Destroy();
-    GLint maxSize = 0, maxSamples = 0;
-    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
-    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-    if (w <= 0 || h <= 0 || w > maxSize || h > maxSize) {
-        if (error)
-            *error = "size " + std::to_string(w) + "x" + std::to_string(h) + " is outside 1.." +
-                     std::to_string(maxSize);
-        return false;
-    }
-    width = w, height = h;
-    samples = std::max(0, std::min(requestedSamples, int(maxSamples)));  // llvmpipe allows 4, not 8
-    MakeFramebuffer(w, h, 0, fbo, color, depth);
-    if (samples > 0) MakeFramebuffer(w, h, samples, msaaFbo, msaaColor, msaaDepth);
-    GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (status != GL_FRAMEBUFFER_COMPLETE) {
-        if (error) *error = "offscreen framebuffer incomplete (status 0x" + std::to_string(status) + ")";
-        Destroy();
-        return false;
-    }
-    // New renderbuffers hold undefined values: start from a cleared picture, as a window does.
-    glClearColor(0, 0, 0, 1);
-    glClearDepth(1);
-    for (GLuint f : {fbo, msaaFbo})
-        if (f) {
-            glBindFramebuffer(GL_FRAMEBUFFER, f);
-            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-        }
-    return true;
-}
-
-Image OffscreenTarget::Read() const {
-    if (samples > 0) {
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo);
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
-        glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    }
-    Image image(width, height);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
-    return image;
-}
-
 bool RenderDemo(const RenderRequest &request, RenderResult &result, std::string *error) {
     const DemoInfo *info = request.info ? request.info : FindDemo(request.id);
     if (!info) {
@@ -187,7 +116,7 @@ bool RenderDemo(const RenderRequest &request, RenderResult &result, std::string 
     while (glGetError() != GL_NO_ERROR) {
     }
     ResetGLErrorCount();
-    OffscreenTarget target;
+    RenderTarget target;
     if (!target.Create(request.width, request.height, request.samples, error)) return false;
     SetDefaultFramebuffer(target.DrawFramebuffer());
     bool ok = true;

@@ -1,5 +1,5 @@
 // Headless.h: OpenGL without a display — an EGL surfaceless context (Mesa llvmpipe, NVIDIA EGL)
-// rendering into an FBO — and RenderDemo, which drives a demo through an events script to a picture.
+// rendering into a RenderTarget — and RenderDemo, which drives a demo through an events script to a picture.
 #pragma once
 #include <string>
 #include <vector>
@@ -7,6 +7,7 @@
 #include "abinitio/Demo.h"
 #include "abinitio/Events.h"
 #include "abinitio/Image.h"
+#include "abinitio/RenderTarget.h"
 
 namespace abinitio {
 
@@ -16,26 +17,8 @@ bool MakeHeadlessContextCurrent(Profile profile, std::string *error);
 // Destroys the headless contexts (optional; they also go at exit).
 void ReleaseHeadlessContexts();
 
-// An offscreen colour+depth target, multisampled when samples > 0 (clamped to GL_MAX_SAMPLES).
-class OffscreenTarget {
-public:
-    OffscreenTarget() = default;
-    OffscreenTarget(const OffscreenTarget &) = delete;
-    OffscreenTarget &operator=(const OffscreenTarget &) = delete;
-    ~OffscreenTarget();
-    // (Re)creates the target; false with *error if the framebuffer is incomplete.
-    bool Create(int width, int height, int samples, std::string *error);
-    // The framebuffer to draw into.
-    GLuint DrawFramebuffer() const { return samples > 0 ? msaaFbo : fbo; }
-    // Resolves multisampling and reads the picture back.
-    Image Read() const;
-    int Samples() const { return samples; }
-
-private:
-    void Destroy();
-    int width = 0, height = 0, samples = 0;
-    GLuint fbo = 0, color = 0, depth = 0, msaaFbo = 0, msaaColor = 0, msaaDepth = 0;
-};
+// The old name of RenderTarget, which tests written before it still use.
+using OffscreenTarget = RenderTarget;
 
 // What to render: a demo, its variant, the framebuffer size, the time and the events before it.
 struct RenderRequest {

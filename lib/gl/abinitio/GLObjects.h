@@ -1,12 +1,13 @@
 // GLObjects.h: owning handles for GL objects. Move-only, so a copy can never delete twice;
-// each converts to its GLuint so it passes straight to GL and to the book's functions.
+// each converts to its GLuint so it passes straight to GL and to the book's functions, and each
+// makes its own object: `Buffer b; b.Create();` rather than glGenBuffers(1, &id) and b.Reset(id).
 #pragma once
 #include "abinitio/GLXtras.h"
 
 namespace abinitio {
 
-// Holds one GL name and deletes it with Deleter when destroyed or reassigned.
-template <void (*Deleter)(GLuint)>
+// Holds one GL name, made by Creator and deleted with Deleter when destroyed or reassigned.
+template <GLuint (*Creator)(), void (*Deleter)(GLuint)>
 class GLHandle {
 public:
     GLHandle() = default;
@@ -24,6 +25,8 @@ public:
     operator GLuint() const && = delete;
     GLuint Id() const { return id; }
     explicit operator bool() const { return id != 0; }
+    // Deletes the current object (if any) and makes a new one.
+    void Create() { Reset(Creator()); }
     // Deletes the current object and takes ownership of newId.
     void Reset(GLuint newId = 0) {
         if (id) Deleter(id);
@@ -40,6 +43,45 @@ private:
 };
 
 namespace detail {
+// One new name from a glGen* call (functions, not lambdas: the gl* names are loader pointers).
+inline GLuint NewBuffer() {
+    GLuint id = 0;
+    glGenBuffers(1, &id);
+    return id;
+}
+inline GLuint NewVertexArray() {
+    GLuint id = 0;
+    glGenVertexArrays(1, &id);
+    return id;
+}
+inline GLuint NewTexture() {
+    GLuint id = 0;
+    glGenTextures(1, &id);
+    return id;
+}
+inline GLuint NewFramebuffer() {
+    GLuint id = 0;
+    glGenFramebuffers(1, &id);
+    return id;
+}
+inline GLuint NewRenderbuffer() {
+    GLuint id = 0;
+    glGenRenderbuffers(1, &id);
+    return id;
+}
+inline GLuint NewQuery() {
+    GLuint id = 0;
+    glGenQueries(1, &id);
+    return id;
+}
+inline GLuint NewSampler() {
+    GLuint id = 0;
+    glGenSamplers(1, &id);
+    return id;
+}
+// An empty program object, to attach shaders to (LinkProgramViaCode makes whole ones).
+inline GLuint NewProgram() { return glCreateProgram(); }
+
 inline void DeleteBuffer(GLuint id) { glDeleteBuffers(1, &id); }
 inline void DeleteVertexArray(GLuint id) { glDeleteVertexArrays(1, &id); }
 inline void DeleteTexture(GLuint id) { glDeleteTextures(1, &id); }
@@ -50,35 +92,31 @@ inline void DeleteQuery(GLuint id) { glDeleteQueries(1, &id); }
 inline void DeleteSampler(GLuint id) { glDeleteSamplers(1, &id); }
 }  // namespace detail
 
-using Program = GLHandle<detail::DeleteProgramObject>;
-using Texture = GLHandle<detail::DeleteTexture>;
-using Framebuffer = GLHandle<detail::DeleteFramebuffer>;
-using Renderbuffer = GLHandle<detail::DeleteRenderbuffer>;
-using Query = GLHandle<detail::DeleteQuery>;  // e.g. GL_PRIMITIVES_GENERATED counts
-using Sampler = GLHandle<detail::DeleteSampler>;
+using Program = GLHandle<detail::NewProgram, detail::DeleteProgramObject>;
+using Texture = GLHandle<detail::NewTexture, detail::DeleteTexture>;
+using Framebuffer = GLHandle<detail::NewFramebuffer, detail::DeleteFramebuffer>;
+using Renderbuffer = GLHandle<detail::NewRenderbuffer, detail::DeleteRenderbuffer>;
+using Query = GLHandle<detail::NewQuery, detail::DeleteQuery>;  // e.g. GL_PRIMITIVES_GENERATED counts
+using Sampler = GLHandle<detail::NewSampler, detail::DeleteSampler>;
 
-// A buffer object; Create() makes one, optionally filled with data.
-class Buffer : public GLHandle<detail::DeleteBuffer> {
+// A buffer object; Create() makes an empty one, Create(target, data, size) a filled one.
+class Buffer : public GLHandle<detail::NewBuffer, detail::DeleteBuffer> {
 public:
-    Buffer() = default;
+    using GLHandle::Create;
     // Creates (replacing any previous) a buffer bound to target and fills it with size bytes of data.
     void Create(GLenum target, const void *data, size_t size, GLenum usage = GL_STATIC_DRAW) {
-        GLuint id = 0;
-        glGenBuffers(1, &id);
-        Reset(id);
-        glBindBuffer(target, id);
+        Create();
+        glBindBuffer(target, *this);
         glBufferData(target, GLsizeiptr(size), data, usage);
     }
 };
 
 // A vertex array object; Create() makes and binds one.
-class VertexArray : public GLHandle<detail::DeleteVertexArray> {
+class VertexArray : public GLHandle<detail::NewVertexArray, detail::DeleteVertexArray> {
 public:
     void Create() {
-        GLuint id = 0;
-        glGenVertexArrays(1, &id);
-        Reset(id);
-        glBindVertexArray(id);
+        GLHandle::Create();
+        glBindVertexArray(*this);
     }
     void Bind() const { glBindVertexArray(*this); }
 };

@@ -63,7 +63,7 @@ void Magnifier::Drag(float x, float y) {
     srcLoc = int2(int(std::lround(x + grab.x)), int(std::lround(y + grab.y)));
 }
 
-// The program once; the texture (and its framebuffer) again whenever the window's size changes.
+// The program once; the copy of the source window again whenever the window's size changes.
 bool Magnifier::Ready(int2 size) {
     if (!program) {
         program.Reset(LinkProgramViaCode(&vertexShader, &pixelShader));
@@ -73,22 +73,8 @@ bool Magnifier::Ready(int2 size) {
         vao.Create();  // core profile draws need a bound vertex array, even with no attributes
         glBindVertexArray(GLuint(oldVao));
     }
-    if (texture && textureSize == size) return true;
-    GLuint t = 0, f = 0;
-    glGenTextures(1, &t);
-    texture.Reset(t);
-    glBindTexture(GL_TEXTURE_2D, t);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, size.i1, size.i2, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glGenFramebuffers(1, &f);
-    fbo.Reset(f);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, f);
-    glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t, 0);
-    textureSize = size;
-    return glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    if (window && int2(window.Width(), window.Height()) == size) return true;
+    return window.Create(size.i1, size.i2, 0, nullptr, false);  // colour only, single-sampled
 }
 
 // A blit rather than glReadPixels: it resolves multisampled framebuffers (which glReadPixels
@@ -109,7 +95,7 @@ void Magnifier::Display(int2 displayLoc, int width, int height, bool showSrcWind
     int2 n = SourceSize(), c = SourceCorner();
     if (Ready(n)) {
         // Grey first, then the part of the window that lies inside the framebuffer.
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, window.DrawFramebuffer());
         const GLfloat grey[4] = {.15f, .15f, .15f, 1};
         glClearBufferfv(GL_COLOR, 0, grey);
         int x0 = std::max(c.i1, 0), y0 = std::max(c.i2, 0);
@@ -125,7 +111,7 @@ void Magnifier::Display(int2 displayLoc, int width, int height, bool showSrcWind
         SetUniform(program, "rect", vec4(lo.x, lo.y, hi.x, hi.y));
         SetUniform(program, "viewport", vec2(float(width), float(height)));
         SetUniform(program, "image", 0);
-        glBindTexture(GL_TEXTURE_2D, texture);
+        glBindTexture(GL_TEXTURE_2D, window.ColorTexture());
         vao.Bind();
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
         // Outlines just outside the display and the source window, so no magnified pixel is covered.
@@ -166,9 +152,7 @@ void Magnifier::Display(int2 displayLoc, bool showSrcWindow) {
 void Magnifier::Release() {
     program.Reset();
     vao.Reset();
-    texture.Reset();
-    fbo.Reset();
-    textureSize = int2();
+    window = RenderTarget();
     draw.Release();
 }
 

@@ -7,6 +7,7 @@
 //   mag.Display(int2(10, 10));                                     // the book's: reads the viewport
 #pragma once
 #include "abinitio/Draw.h"
+#include "abinitio/RenderTarget.h"
 
 namespace abinitio {
 
@@ -51,11 +52,9 @@ private:
     bool Ready(int2 size);
     Program program;
     VertexArray vao;
-    Texture texture;
-    Framebuffer fbo;
-    int2 textureSize;
-    Drawer draw;  // its own, so the caller's Draw view and viewport stay untouched
-    vec2 grab;    // srcLoc minus the mouse at Down
+    RenderTarget window;  // the source window's pixels, copied by a blit
+    Drawer draw;          // its own, so the caller's Draw view and viewport stay untouched
+    vec2 grab;            // srcLoc minus the mouse at Down
 };
 
 }  // namespace abinitio

@@ -288,10 +288,8 @@ bool Font::Build(const std::string &fontFile, int height, std::string *error) {
     glActiveTexture(GL_TEXTURE0);
     glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
     glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
-    GLuint id = 0;
-    glGenTextures(1, &id);
-    atlas.Reset(id);
-    glBindTexture(GL_TEXTURE_2D, id);
+    atlas.Create();
+    glBindTexture(GL_TEXTURE_2D, atlas);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, w, h, 0, GL_RED, GL_UNSIGNED_BYTE, texels.data());
     glPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
@@ -380,9 +378,7 @@ vec2 Font::Draw(std::string_view text, const mat4 &transform, vec3 color, float 
 
     if (!vao) {
         vao.Create();
-        GLuint id = 0;
-        glGenBuffers(1, &id);
-        vbo.Reset(id);
+        vbo.Create();
     }
     vao.Bind();
     glBindBuffer(GL_ARRAY_BUFFER, vbo);

@@ -19,11 +19,10 @@ Texture LoadTexture(const uint8_t *pixels, int width, int height, int channels, 
     }
     static const GLenum formats[] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
     static const GLenum internalFormats[] = {GL_R8, GL_RG8, GL_RGB8, GL_RGBA8};
-    GLuint id = 0;
-    glGenTextures(1, &id);
-    Texture texture(id);
+    Texture texture;
+    texture.Create();
     glActiveTexture(GL_TEXTURE0 + unit);
-    glBindTexture(GL_TEXTURE_2D, id);
+    glBindTexture(GL_TEXTURE_2D, texture);
     // Rows of 1- and 3-channel images need not be 4-byte multiples (the default alignment would skew them).
     GLint alignment = 4;
     glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
