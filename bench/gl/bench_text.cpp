@@ -21,6 +21,7 @@
 #include "abinitio/Draw.h"
 #include "abinitio/GLXtras.h"
 #include "abinitio/Headless.h"
+#include "abinitio/RenderTarget.h"
 #include "abinitio/Text.h"
 
 using namespace abinitio;
@@ -179,15 +180,14 @@ double Median(std::vector<double> v) {
 void TextFrame(benchmark::State &state) {
     int strings = int(state.range(0));
     std::string error;
-    OffscreenTarget target;
+    RenderTarget target;
     BookText book;
     if (!MakeHeadlessContextCurrent(Profile::Core, &error) || !target.Create(kTarget, kTarget, 0, &error) ||
         !book.Init(DefaultFontFile())) {
         state.SkipWithError(error.empty() ? "cannot load the default font" : error.c_str());
         return;
     }
-    glBindFramebuffer(GL_FRAMEBUFFER, target.DrawFramebuffer());
-    glViewport(0, 0, kTarget, kTarget);
+    target.Bind();
     std::vector<std::string> lines = Lines();
     std::string page;
     for (const std::string &line : lines) page += line + "\n";
