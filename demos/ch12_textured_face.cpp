@@ -140,7 +140,7 @@ public:
     }
     void MouseMove(float x, float y, int mods) override { CameraMove(camera, x, y, mods); }
     void MouseWheel(float spin, int mods) override { CameraWheel(camera, spin, mods); }
-    // Alignment of the image shown (X, Y, S, H; shift the other way), R reset, T image, U lighting,
+    // Alignment of the image shown (X, Y, S, V; shift the other way), R reset, T image, U lighting,
     // B back.
     void Key(int key, int mods) override {
         TextureTransform &t = Current();
@@ -148,7 +148,7 @@ public:
         if (key == 'X') t.dx += sign * .05f;
         if (key == 'Y') t.dy += sign * .05f;
         if (key == 'S') t.sx *= factor, t.sy *= factor;
-        if (key == 'H') t.sy *= factor;
+        if (key == 'V') t.sy *= factor;
         if (key == 'R') t = showUvTest ? TextureTransform() : photoAligned;
         if (key == 'T') showUvTest = !showUvTest;
         if (key == 'U') lit = !lit;
@@ -220,7 +220,7 @@ ABINITIO_DEMO(TexturedFace,
                .chapter = 12,
                .section = "12.5",
                .title = "A texture-mapped face: uvs from x, y and a textureTransform that aligns the photo",
-               .keys = "X/shift-X, Y/shift-Y: move the texture; S/shift-S: scale it, H/shift-H: its height; "
+               .keys = "X/shift-X, Y/shift-Y: move the texture; S/shift-S: scale it, V/shift-V: its height (vertical scale); "
                        "R: reset; T: photo / UV test image; U: lighting on/off; B: turn the face around; "
                        "drag: rotate; shift-drag: move; wheel: dolly",
                .variants = {{"one-sided", "texture on the front only; the back is plain (sec. 12.4)"}}});
