@@ -15,7 +15,7 @@ if(tinyobjloader_FOUND)
 endif()
 gtest_discover_tests(cpu_tests TEST_PREFIX "cpu." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
 
-file(GLOB GL_TEST_SOURCES CONFIGURE_DEPENDS gl/*.cpp)
+file(GLOB GL_TEST_SOURCES CONFIGURE_DEPENDS gl/*.cpp gl/demos/*.cpp)
 add_executable(gl_tests ${GL_TEST_SOURCES})
 target_link_libraries(gl_tests PRIVATE abinitio_demos abinitio_app GTest::gtest)
 target_include_directories(gl_tests PRIVATE common)
