@@ -4,8 +4,11 @@
 // by slerp, scale and position linearly; the matrix is built from the parts, never by blending
 // matrix elements. Grey ghosts stand at the keys, a line traces the whole path of the origin; the
 // red dot is the cow's origin and the green dot a point on its z axis, showing its orientation.
+// The ghosts are see-through and drawn after the moving cow, so at a key time the cow stays
+// visible inside its ghost (an equal depth does not pass GL_LESS).
 // Variants: spline — the higher-order interpolant the exercise asks for: the position follows a
-// closed Catmull-Rom spline through the keys (smooth at the keys, no corner), orientation still slerped.
+// closed Catmull-Rom spline through the keys and the orientation a Catmull-Rom spline of the keys'
+// quaternions (slerps in place of lerps), so neither turns a corner at a key (sec. 21.5).
 // Keys: Space pauses.
 #include <algorithm>
 #include <cmath>
@@ -44,6 +47,14 @@ vec3 CatmullRom(vec3 p0, vec3 p1, vec3 p2, vec3 p3, float u) {
            (2 * p1 + (p2 - p0) * u + (2 * p0 - 5 * p1 + 4 * p2 - p3) * u2 + (3 * p1 - p0 - 3 * p2 + p3) * u3);
 }
 
+// Catmull-Rom between unit quaternions q1 and q2 at u, with neighbours q0 and q3: the Barry-Goldman
+// pyramid of the position spline with each lerp replaced by a slerp (keys at times -1, 0, 1, 2).
+Quaternion CatmullRom(Quaternion q0, Quaternion q1, Quaternion q2, Quaternion q3, float u) {
+    Quaternion a1 = Slerp(q0, q1, u + 1), a2 = Slerp(q1, q2, u), a3 = Slerp(q2, q3, u - 1);
+    Quaternion b1 = Slerp(a1, a2, (u + 1) / 2), b2 = Slerp(a2, a3, u / 2);
+    return Slerp(b1, b2, u);
+}
+
 class Keyframes : public Demo {
 public:
     bool Init() override {
@@ -60,15 +71,12 @@ public:
         glClearColor(background.x, background.y, background.z, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glEnable(GL_DEPTH_TEST);
-        cow.style.color = vec3(.45f, .45f, .48f);
-        for (int i = 0; i < kKeys; i++) {
-            cow.toWorld = KeyFrame(i).GetMatrix();
-            cow.Display(view, persp);
-        }
         Frame f = At(t);
         cow.toWorld = f.GetMatrix();
         cow.style.color = vec3(.85f, .75f, .55f);
         cow.Display(view, persp);
+        DrawGhosts();
+        cow.toWorld = f.GetMatrix();
         glDisable(GL_DEPTH_TEST);
         UseDrawShader(persp * view, Width(), Height());
         std::vector<vec3> path;
@@ -81,7 +89,7 @@ public:
         Disk(nose, 12, vec3(0, 1, 0));
         float size = std::clamp(float(Height()) / 24, 8.f, 16.f);
         RenderText(size * .6f, size * .6f, vec3(1, 1, 1), size, "t = %.2f  %s", t,
-                   Spline() ? "Catmull-Rom position" : "linear position");
+                   Spline() ? "Catmull-Rom position and orientation" : "linear position, slerp");
     }
     void Key(int key, int) override {
         if (key == ' ') paused = !paused;
@@ -94,16 +102,33 @@ private:
     bool paused = false;
 
     bool Spline() const { return VariantIs("spline"); }
+    // The keys' cows, grey and see-through (constant-alpha blending, no depth writes), over the
+    // moving cow: where one coincides with it, its equal depth fails GL_LESS and the cow shows.
+    void DrawGhosts() {
+        glEnable(GL_BLEND);
+        glBlendColor(0, 0, 0, .35f);
+        glBlendFunc(GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA);
+        glDepthMask(GL_FALSE);
+        cow.style.color = vec3(.6f, .6f, .64f);
+        for (int i = 0; i < kKeys; i++) {
+            cow.toWorld = KeyFrame(i).GetMatrix();
+            cow.Display(view, persp);
+        }
+        glDepthMask(GL_TRUE);
+        glDisable(GL_BLEND);
+    }
     // The frame at time s (seconds, looping): keys i and i+1 bracket it.
     Frame At(float s) const {
         s = std::fmod(s, float(kKeys));
         int i = std::min(int(s), kKeys - 1);
         float u = s - i;
         Frame f = Interpolate(KeyFrame(i), KeyFrame((i + 1) % kKeys), u);
-        if (Spline())
-            f.position =
-                CatmullRom(KeyFrame((i + kKeys - 1) % kKeys).position, KeyFrame(i).position,
-                           KeyFrame((i + 1) % kKeys).position, KeyFrame((i + 2) % kKeys).position, u);
+        if (Spline()) {
+            Frame k0 = KeyFrame((i + kKeys - 1) % kKeys), k1 = KeyFrame(i), k2 = KeyFrame((i + 1) % kKeys),
+                  k3 = KeyFrame((i + 2) % kKeys);
+            f.position = CatmullRom(k0.position, k1.position, k2.position, k3.position, u);
+            f.orientation = CatmullRom(k0.orientation, k1.orientation, k2.orientation, k3.orientation, u);
+        }
         return f;
     }
 };
@@ -114,7 +139,8 @@ ABINITIO_DEMO(Keyframes,
                .section = "22.6",
                .title = "Key frames: Frame {position, scale, orientation} interpolated (slerp + position)",
                .keys = "Space: pause; Tab: spline variant",
-               .variants = {{"spline", "Catmull-Rom position through the keys (higher order)"}},
+               .variants = {{"spline",
+                             "Catmull-Rom position and orientation through the keys (higher order)"}},
                .animates = true});
 
 }  // namespace

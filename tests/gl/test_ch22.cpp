@@ -127,7 +127,7 @@ PROBE_TEST("keyframes", KeyframesSplinePosition) {
     vec3 linear = f.position;
     f.position = (9 * (p1 + p2) - p0 - p3) / 16;
     ASSERT_GT(length(Screen(f.position, kKeyView) - Screen(linear, kKeyView)), 3);
-    ExpectFrame(image, f);
+    ExpectAt(Find(image, IsRed), Screen(f.position, kKeyView), "origin");  // orientation: ch22_keyframes_test
     Image atKey = Render("keyframes", "spline", kSize, kSize, 3);
     ExpectFrame(atKey, Key(3));  // the spline still passes through the keys
 }
