@@ -1,51 +1,48 @@
-// ch21_euler_vs_quaternion.cpp — Comparison with Euler Angles (book section 21.4, figure 21-10)
-// One pointer turns between the same two key orientations twice: on the left by interpolating its
-// three Euler angles (x, then y, then z) linearly, on the right by slerping the keys' quaternions.
-// The keys are Euler (0, 0, 0) and (90, 90, 90), which is one quarter turn about y; the quaternion
-// pointer sweeps that quarter turn in one plane about one fixed axis, while the Euler pointer
-// tumbles through a non-planar path to reach the same end. Grey ghosts mark the two keys; the
-// trails follow the pointer's tip (yellow, cyan) and its fin (dimmer) over the whole interpolation.
-// Time-driven: the parameter eases from 0 to 1 and back every 4 seconds (slow in, slow out), so it
-// is 0.5 at 1 second. Keys: Space pauses; P steps the parameter by 0.1 while paused.
+// ch21_euler_vs_quaternion.cpp — Comparison with Euler Angles (book section 21.4, figures 21-1, 21-10)
+// The book's two reference frames: XYZ, and the frame turned 90 degrees about z and then 90 about y
+// (X goes to y, Y to z, Z to x). Each frame is drawn as unit-length axes (red, green, blue; the
+// first key's wide, the second's narrow over them); the frames in between, at every sixth of the
+// way, are half size. The top row interpolates the two
+// Euler angles linearly (figure 21-1): the axes' tips sweep non-planar paths, the axis wobbles. The
+// bottom row slerps the frames' quaternions (figure 21-10): the tips sweep one circle about one
+// fixed axis. Left: an oblique view; right: the side view, edge-on to that circle, where the
+// quaternion's sweeps are one straight line and the Euler sweeps bow off it. White dots ride the
+// tips at the time-driven parameter, which eases from 0 to 1 and back every 4 seconds (0.5 at 1 s).
+// Keys: Space pauses; P steps the parameter by 0.1 while paused.
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "abinitio/Demo.h"
 #include "abinitio/Draw.h"
-#include "abinitio/Mesh.h"
 #include "abinitio/Quaternion.h"
 #include "abinitio/Text.h"
-#include "kit/Shapes.h"
 
 using namespace abinitio;
-using namespace abinitio::kit;
 
 namespace {
 
 const vec3 background(.16f, .18f, .22f);
-const vec3 eulerColor(.95f, .55f, .3f), quaternionColor(.35f, .6f, .95f), ghostColor(.5f, .5f, .53f);
-const vec3 eulerTip(1, 0, 0), quaternionTip(0, 1, 0);  // pure marker colours at the pointers' tips
-const vec3 tip(.75f, 0, 0), fin(0, .4f, 0);            // object-space points that the trails follow
-const vec3 keyA(0, 0, 0), keyB(90, 90, 90);            // Euler angles, degrees
-const vec3 eulerCentre(-.95f, 0, 0), quaternionCentre(.95f, 0, 0);
+const vec3 axisColors[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+const vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+constexpr int kSteps = 6;  // in-between frames at every 1/kSteps of the way
+// The slerp's fixed axis: the second key is a 120-degree turn about (1, 1, 1).
+const vec3 kAxis = normalize(vec3(1, 1, 1));
+// The oblique view, 47 degrees off the fixed axis, and the side view: from the middle of the
+// quaternion's sweep (direction (1, 1, -2)) with the fixed axis up, so the circle its tips sweep
+// (at height 1/sqrt(3) up that axis) is seen edge-on. Each looks at the middle of its picture.
+const mat4 kOblique =
+    LookAt(vec3(.1f, .15f, 0) + 4.5f * normalize(vec3(-.3f, .9f, 2.2f)), vec3(.1f, .15f, 0));
+// The side view's eye is in the circle's plane, or perspective would open the line into an ellipse.
+const mat4 kSide = LookAt(kAxis / std::sqrt(3.f) + 3.6f * normalize(vec3(1, 1, -2)), .25f * kAxis, kAxis);
 
-// Euler angles (degrees) to a rotation: x first, then y, then z.
-mat4 EulerMatrix(vec3 e) { return RotateZ(e.z) * RotateY(e.y) * RotateX(e.x); }
+// Linear Euler angles: s of the way to 90 about z, then s of the way to 90 about y.
+mat4 EulerAt(float s) { return RotateY(90 * s) * RotateZ(90 * s); }
 
 class EulerVsQuaternion : public Demo {
 public:
-    // One mesh: a pointer shaft along x with a fin along y, so a roll about the shaft is visible.
     bool Init() override {
-        shapes::Geometry shaft = shapes::Box(vec3(-.15f, -.08f, -.08f), vec3(.75f, .08f, .08f));
-        shapes::Geometry fin = shapes::Box(vec3(-.1f, .08f, -.02f), vec3(.2f, .4f, .02f));
-        int n = int(shaft.points.size());
-        for (vec3 p : fin.points) shaft.points.push_back(p);
-        for (int3 t : fin.triangles) shaft.triangles.push_back(int3(t.i1 + n, t.i2 + n, t.i3 + n));
-        if (!pointer.Set(shaft.points, shaft.triangles)) return Fail("cannot build the pointer");
-        pointer.style.faceted = true;
-        qa = Quaternion(EulerMatrix(keyA));
-        qb = Quaternion(EulerMatrix(keyB));
+        qb = Quaternion(EulerAt(1));
         return true;
     }
     void Resize(int width, int height) override { persp = Perspective(30, float(width) / height, .1f, 100); }
@@ -55,29 +52,22 @@ public:
         if (!paused) t = float(.5 - .5 * std::cos(Pi * time / 2));
         glClearColor(background.x, background.y, background.z, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        glEnable(GL_DEPTH_TEST);
-        // The ghosts at the two keys, then the two live pointers.
-        for (float key : {0.f, 1.f}) {
-            pointer.style.color = ghostColor;
-            Draw(EulerAt(key), eulerCentre);
-            Draw(QuaternionAt(key), quaternionCentre);
-        }
-        pointer.style.color = eulerColor;
-        Draw(EulerAt(t), eulerCentre);
-        pointer.style.color = quaternionColor;
-        Draw(QuaternionAt(t), quaternionCentre);
-        // Trails and tip markers on top, so the paths read in full.
-        glDisable(GL_DEPTH_TEST);
-        mat4 fullview = persp * view;
-        UseDrawShader(fullview, Width(), Height());
-        Trail([this](float s) { return EulerAt(s); }, eulerCentre, vec3(1, .9f, .2f));
-        Trail([this](float s) { return QuaternionAt(s); }, quaternionCentre, vec3(.3f, 1, 1));
-        Disk(World(EulerAt(t), eulerCentre, tip), 12, eulerTip);
-        Disk(World(QuaternionAt(t), quaternionCentre, tip), 12, quaternionTip);
-        float size = std::clamp(float(Height()) / 24, 8.f, 16.f);
-        RenderText(eulerCentre + vec3(-.6f, .95f, 0), fullview, vec3(1, 1, 1), size, "Euler angles");
-        RenderText(quaternionCentre + vec3(-.6f, .95f, 0), fullview, vec3(1, 1, 1), size, "quaternion slerp");
-        RenderText(size * .6f, size * .6f, vec3(1, 1, 1), size, "t = %.2f", t);
+        int w = Width() / 2, h = Height() / 2;
+        for (int row = 0; row < 2; row++)
+            for (int column = 0; column < 2; column++) {
+                glViewport(column * w, (1 - row) * h, w, h);
+                Panel(row == 0, persp * (column == 0 ? kOblique : kSide), w, h);
+            }
+        glViewport(0, 0, Width(), Height());
+        UseDrawShader(ScreenMode(), Width(), Height());
+        Line(vec2(0, float(h)), vec2(float(Width()), float(h)), 1, vec3(.4f, .42f, .46f));
+        Line(vec2(float(w), 0), vec2(float(w), float(Height())), 1, vec3(.4f, .42f, .46f));
+        float size = std::clamp(float(Height()) / 32, 8.f, 16.f), x = size * .5f;
+        RenderText(x, Height() - 1.3f * size, vec3(1, 1, 1), size, "Euler angles: oblique");
+        RenderText(w + x, Height() - 1.3f * size, vec3(1, 1, 1), size, "Euler angles: side");
+        RenderText(x, h - 1.3f * size, vec3(1, 1, 1), size, "quaternion slerp: oblique");
+        RenderText(w + x, h - 1.3f * size, vec3(1, 1, 1), size, "quaternion slerp: side");
+        RenderText(x, .5f * size, vec3(1, 1, 1), size, "t = %.2f", t);
     }
     void Key(int key, int) override {
         if (key == ' ') paused = !paused;
@@ -85,34 +75,30 @@ public:
     }
 
 private:
-    Mesh pointer;
     Quaternion qa, qb;
-    mat4 view = Translate(-.2f, .15f, -7.2f) * RotateX(25) * RotateY(-20), persp;
+    mat4 persp;
     float t = 0;
     bool paused = false;
 
-    // The two interpolations of the keys at parameter s.
-    static mat4 EulerAt(float s) { return EulerMatrix(keyA + s * (keyB - keyA)); }
-    mat4 QuaternionAt(float s) const { return Slerp(qa, qb, s).GetMatrix(); }
-    // An object point p placed by rotation r about centre.
-    static vec3 World(const mat4 &r, vec3 centre, vec3 p) { return centre + Vec3(r * vec4(p, 1)); }
-    // Draws the pointer rotated by r about centre.
-    void Draw(const mat4 &r, vec3 centre) {
-        pointer.toWorld = Translate(centre) * r;
-        pointer.Display(view, persp);
-    }
-    // The paths of the tip and the fin over the whole interpolation, with dots every eighth.
-    template <typename F>
-    void Trail(F at, vec3 centre, vec3 color) {
-        std::vector<vec3> tips, fins;
-        for (int i = 0; i <= 64; i++) {
-            mat4 r = at(i / 64.f);
-            tips.push_back(World(r, centre, tip));
-            fins.push_back(World(r, centre, fin));
+    mat4 At(bool euler, float s) const { return euler ? EulerAt(s) : Slerp(qa, qb, s).GetMatrix(); }
+    // One panel in the current viewport (w x h): the keys, the in-between frames, the tips' sweeps.
+    void Panel(bool euler, const mat4 &fullview, int w, int h) {
+        UseDrawShader(fullview, w, h);
+        for (int i = 0; i < 3; i++) {
+            std::vector<vec3> sweep;
+            for (int k = 0; k <= 60; k++) sweep.push_back(Vec3(At(euler, k / 60.f) * vec4(axes[i], 0)));
+            LineStrip(sweep, axisColors[i] * .7f + vec3(.3f), 1, 2);
         }
-        LineStrip(tips, color, 1, 2);
-        LineStrip(fins, color * .6f, 1, 1.5f);
-        for (int i = 0; i <= 64; i += 8) Disk(tips[i], 6, color * .8f);
+        for (int k = 1; k < kSteps; k++) Triad(At(euler, float(k) / kSteps), .5f, 1.5f);
+        // the second key's axes lie along the first's (X goes to y, ...): wide under narrow, both show
+        Triad(At(euler, 0), 1, 6);
+        Triad(At(euler, 1), 1, 2.5f);
+        for (vec3 a : axes) Disk(Vec3(At(euler, t) * vec4(a, 0)), 10, vec3(1, 1, 1));
+    }
+    // A frame's axes from the origin, length long, in red, green and blue.
+    static void Triad(const mat4 &frame, float length, float width) {
+        for (int i = 0; i < 3; i++)
+            Line(vec3(), length * Vec3(frame * vec4(axes[i], 0)), width, axisColors[i]);
     }
 };
 

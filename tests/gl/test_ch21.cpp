@@ -1,10 +1,9 @@
 // Probes of chapter 21 (quaternions): the arcball's circle and drag arc are drawn, and a horizontal
 // drag through the ball's centre turns the cow about the view's y axis by the angle between the two
 // sphere vectors (the axis tips land where that rotation, computed here from geometry, puts them);
-// Euler-vs-quaternion at its midpoint puts the slerped pointer where the CPU Slerp does (a quarter
-// turn about y halved) and the Euler one elsewhere; in arcball-meshes a rotating drag on one mesh
-// changes only that mesh, draws the drag's arc on that mesh's ball while the button is down (as the
-// arcball demo does), and a drag on a centre dot moves only that mesh's origin.
+// (euler-vs-quaternion: tests/gl/demos/ch21_euler_vs_quaternion_test.cpp); in arcball-meshes a rotating drag
+// on one mesh changes only that mesh, draws the drag's arc on that mesh's ball while the button is down (as
+// the arcball demo does), and a drag on a centre dot moves only that mesh's origin.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -119,44 +118,6 @@ PROBE_TEST("arcball", ArcballArcIsDrawnDuringDrag) {
     // The arc from (-60, 0, 148)/160 to (60, 0, 148)/160 passes the ball's front pole, the centre.
     for (int x : {170, 200, 230}) EXPECT_TRUE(Near(Pixel(dragging, x, 200), 255, 204, 0, 40)) << x;
     EXPECT_FALSE(Near(Pixel(still, 200, 200), 255, 204, 0, 40)) << "the arc shows with no drag";
-}
-
-// ---------------------------------------------------------------- euler-vs-quaternion
-const mat4 kEqView = Translate(-.2f, .15f, -7.2f) * RotateX(25) * RotateY(-20);
-const vec3 kEulerCentre(-.95f, 0, 0), kQuatCentre(.95f, 0, 0), kTip(.75f, 0, 0);
-mat4 Euler(vec3 e) { return RotateZ(e.z) * RotateY(e.y) * RotateX(e.x); }
-vec2 TipAt(const mat4 &r, vec3 centre) { return Screen(centre + Vec3(r * vec4(kTip, 1)), kEqView); }
-
-PROBE_TEST("euler-vs-quaternion", EulerVsQuaternionMidpointIsSlerp) {
-    Quaternion qa, qb(Euler(vec3(90, 90, 90)));
-    // The end key is a quarter turn about y, so the slerp's midpoint is an eighth turn about y.
-    EXPECT_NEAR(std::fabs(Dot(qb, Quaternion(RotateY(90)))), 1, 1e-4);
-    mat4 slerp = Slerp(qa, qb, .5f).GetMatrix();
-    vec2 wantQ = TipAt(slerp, kQuatCentre), wantE = TipAt(Euler(vec3(45, 45, 45)), kEulerCentre);
-    EXPECT_LT(length(wantQ - TipAt(RotateY(45), kQuatCentre)), .5);
-    Image image = Render("euler-vs-quaternion", "", kSize, kSize, 1);
-    ASSERT_FALSE(image.Empty());
-    Blob q = Find(image, IsGreen), e = Find(image, IsRed);
-    EXPECT_GT(q.count, 40);
-    EXPECT_GT(e.count, 40);
-    EXPECT_NEAR(q.centre.x, wantQ.x, 1.5);
-    EXPECT_NEAR(q.centre.y, wantQ.y, 1.5);
-    EXPECT_NEAR(e.centre.x, wantE.x, 1.5);
-    EXPECT_NEAR(e.centre.y, wantE.y, 1.5);
-    // Where the slerp would put the Euler pointer's tip: the Euler one is far from it.
-    vec2 slerpOnLeft = TipAt(slerp, kEulerCentre);
-    EXPECT_GT(length(e.centre - slerpOnLeft), 15) << "the Euler interpolation should differ from the slerp";
-}
-
-PROBE_TEST("euler-vs-quaternion", EulerVsQuaternionStartAndEndAgree) {
-    for (double time : {0.0, 2.0}) {
-        mat4 r = time == 0 ? mat4() : RotateY(90);
-        Image image = Render("euler-vs-quaternion", "", kSize, kSize, time);
-        ASSERT_FALSE(image.Empty());
-        Blob q = Find(image, IsGreen), e = Find(image, IsRed);
-        EXPECT_LT(length(q.centre - TipAt(r, kQuatCentre)), 2) << "time " << time;
-        EXPECT_LT(length(e.centre - TipAt(r, kEulerCentre)), 2) << "time " << time;
-    }
 }
 
 // ---------------------------------------------------------------- arcball-meshes
