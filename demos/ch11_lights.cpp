@@ -1,5 +1,5 @@
 // ch11_lights.cpp — Exercise: Lights! Action! (book section 11.5, with the widgets of sec 11.1-11.4)
-// A smooth, Phong-shaded sphere (the Phong shading of exercise 10.2, evaluated per pixel) lit by a
+// The smooth, Phong-shaded face of exercise 10.2 (kit/Face.h; lit per pixel, two-sided) lit by a
 // local light at lightSource = (1.7, 1.1, 1.3), as the exercise defines it. The light is drawn as a
 // red Disk at its 3-D position (Draw.h under camera.fullview). A mouse-down on the disk (MouseOver,
 // sec 11.1) picks the light and the Mover (sec 11.2) drags it in the plane through it perpendicular
@@ -8,14 +8,17 @@
 // negative spin); with no light selected the wheel dollies the camera.
 // Variants (Tab): colored — the bonus "Multiple Lights": red, green and blue lights, each drawn in its
 // colour and each draggable, summed in the pixel shader; normals — sec 11.3: surface normals drawn
-// as arrows (ArrowV: 3-D, depth-tested lines with a 2-D-looking head) at the sphere's vertices;
-// magnifier — sec 11.4: the Magnifier shows a window of pixels (on the sphere's lit silhouette at
+// as arrows (ArrowV: 3-D, depth-tested lines with a 2-D-looking head) at the face's vertices;
+// magnifier — sec 11.4: the Magnifier shows a window of pixels (on the face's lit cheek edge at
 // first) enlarged as squares in the lower left; drag its yellow source outline to move it.
+// The lit varyings are `centroid`: with multisampling a pixel half off a triangle would otherwise
+// evaluate its normal outside it, and along a silhouette the two-sided test lights such pixels.
 // Keys: drag the light (or the magnifier's source window), else drag rotates and shift-drag or
 // right-drag moves; wheel: moves the selected light, else dollies; M toggles the magnifier.
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <string>
 #include <vector>
 
 #include "abinitio/Camera.h"
@@ -24,6 +27,7 @@
 #include "abinitio/GLObjects.h"
 #include "abinitio/Magnifier.h"
 #include "abinitio/Widgets.h"
+#include "kit/Face.h"
 
 using namespace abinitio;
 
@@ -33,7 +37,7 @@ namespace {
 const char *vertexShader = R"(
     #version 410 core
     in vec3 point, normal;
-    out vec3 vPoint, vNormal;
+    centroid out vec3 vPoint, vNormal;
     uniform mat4 modelview, persp;
     void main() {
         vPoint = (modelview * vec4(point, 1)).xyz;
@@ -48,7 +52,7 @@ const char *vertexShader = R"(
 // coloured light shows where it falls, not just in its highlight (white lights give the book's result).
 const char *pixelShader = R"(
     #version 410 core
-    in vec3 vPoint, vNormal;
+    centroid in vec3 vPoint, vNormal;
     out vec4 pColor;
     uniform int nLights;
     uniform vec3 lights[8];        // eye space
@@ -86,32 +90,9 @@ const vec3 kDiskColor(1, 0, 0);
 const Light kColoredLights[] = {
     {{1.7f, 1.1f, 1.3f}, {1, 0, 0}}, {{-1.7f, 1.1f, 1.3f}, {0, 1, 0}}, {{0, -1.8f, 1.3f}, {0, 0, 1}}};
 
-constexpr int kSlices = 48, kStacks = 24;                  // the sphere's longitudes and latitudes
-constexpr int kArrowEverySlice = 4, kArrowEveryStack = 3;  // a subset of vertices get normal arrows
-constexpr float kRadius = 1.25f;  // the sphere's: it stays clear of the lights, 2.4 from the origin
-constexpr float kDiskSize = 12;   // pixels, as in the book's Disk(lightSource, 12, ...)
-
-// A sphere of radius kRadius about the origin as a latitude/longitude grid: (kStacks+1) rows of
-// (kSlices+1) vertices (the seam duplicated), each with its unit normal; triangles wound
-// counter-clockwise seen from outside.
-void MakeSphere(std::vector<vec3> &points, std::vector<vec3> &normals, std::vector<int3> &triangles) {
-    const float pi = 3.14159265f;
-    for (int j = 0; j <= kStacks; j++) {
-        float phi = pi * j / kStacks;  // 0 at the north pole (+y)
-        for (int i = 0; i <= kSlices; i++) {
-            float theta = 2 * pi * i / kSlices;
-            vec3 n(std::sin(phi) * std::sin(theta), std::cos(phi), std::sin(phi) * std::cos(theta));
-            normals.push_back(n);
-            points.push_back(kRadius * n);
-        }
-    }
-    for (int j = 0; j < kStacks; j++)
-        for (int i = 0; i < kSlices; i++) {
-            int v00 = j * (kSlices + 1) + i, v01 = v00 + 1, v10 = v00 + kSlices + 1, v11 = v10 + 1;
-            if (j > 0) triangles.push_back(int3(v00, v10, v01));
-            if (j < kStacks - 1) triangles.push_back(int3(v01, v10, v11));
-        }
-}
+constexpr float kFaceScale = 1.3f;  // the face spans +/-1.3, clear of the lights
+constexpr int kArrowEvery = 2;      // every other vertex gets a normal arrow
+constexpr float kDiskSize = 12;     // pixels, as in the book's Disk(lightSource, 12, ...)
 
 class Lights : public Demo {
 public:
@@ -119,7 +100,8 @@ public:
         program.Reset(LinkProgramViaCode(&vertexShader, &pixelShader));
         if (!program) return Fail("cannot build the shader program");
         std::vector<int3> triangles;
-        MakeSphere(points, normals, triangles);
+        std::string why;
+        if (!kit::SmoothFace(points, normals, triangles, why, kFaceScale)) return Fail(why);
         // One buffer: the points, then the normals (sec 10.2's layout).
         size_t sizePts = points.size() * sizeof(vec3);
         vao.Create();
@@ -151,10 +133,9 @@ public:
         int block = 8, side = std::max(block, (std::min(width, height) * 3 / 8) / block * block);
         magnifier.blockSize = block;
         magnifier.displaySize = int2(side, side);
-        // On the sphere's lit upper-right silhouette, where the edge's stair steps show: the sphere's
-        // radius is tan(asin(1.25/9)) / tan(15 degrees) = .523 of the half height; at 45 degrees that is
-        // .185 of the height across and up from the centre.
-        magnifier.srcLoc = int2(width / 2 + int(.185f * height), height / 2 + int(.185f * height));
+        // On the face's lit right cheek edge, where the silhouette's stair steps show: the face spans
+        // +/-1.3 wide 9 units away, about .17 of the height right of the centre.
+        magnifier.srcLoc = int2(width / 2 + int(.17f * height), height / 2);
     }
     void Display(double) override {
         glClearColor(.18f, .2f, .24f, 1);
@@ -174,13 +155,13 @@ public:
         SetUniform(program, "nLights", n);
         SetUniform3v(program, "lights", n, &eyeLights[0].x);
         SetUniform3v(program, "lightColors", n, &colors[0].x);
-        SetUniform(program, "color", n > 1 ? vec3(.9f, .9f, .9f) : vec3(.45f, .6f, .85f));
+        SetUniform(program, "color", n > 1 ? vec3(.9f, .9f, .9f) : vec3(.92f, .68f, .55f));  // 10.2's skin
         vao.Bind();
         glDrawElements(GL_TRIANGLES, GLsizei(3 * nTriangles), GL_UNSIGNED_INT, nullptr);
         glBindVertexArray(0);
         UseDrawShader(camera.fullview, Width(), Height());
         if (VariantIs("normals")) DrawNormals();
-        // Each light as a disk at its 3-D position (depth-tested: the sphere can hide it); a ring
+        // Each light as a disk at its 3-D position (depth-tested: the face can hide it); a ring
         // marks the selected one, which the wheel moves.
         for (const Light &l : lights) {
             Disk(l.p, kDiskSize, n > 1 ? l.color : kDiskColor);
@@ -237,7 +218,7 @@ private:
     Program program;
     VertexArray vao;
     Buffer vertices, elements;
-    std::vector<vec3> points, normals;  // the sphere's vertices and their unit normals
+    std::vector<vec3> points, normals;  // the face's vertices and their unit normals
     size_t nTriangles = 0;
     std::vector<Light> lights;
     Mover mover;             // repositions the picked light
@@ -245,20 +226,17 @@ private:
     bool showMagnifier = false;
     Magnifier magnifier;
     // Head on, 9 units away, so the book's light at (1.7, 1.1, 1.3) is in view (at 5 it would be
-    // outside a 30-degree view); the sphere spans about half the window's height.
+    // outside a 30-degree view); the face spans most of the window's height.
     Camera camera{1, 1, vec3(0, 0, 0), vec3(0, 0, -9), 30};
 
-    // Sec 11.3: a normal arrow (ArrowV) at every kArrowEverySlice-th vertex of every
-    // kArrowEveryStack-th latitude, depth-tested so the far side's arrows are hidden.
+    // Sec 11.3: a normal arrow (ArrowV) at every kArrowEvery-th vertex, depth-tested so arrows
+    // behind the face are hidden.
     void DrawNormals() {
         // heads and lines shrink in small windows (as the 128-pixel golden image) so arrows stay apart
         float head = std::clamp(Height() / 50.f, 3.f, 8.f), lineWidth = Height() < 256 ? 1.f : 1.5f;
-        for (int j = kArrowEveryStack; j < kStacks; j += kArrowEveryStack)
-            for (int i = 0; i < kSlices; i += kArrowEverySlice) {
-                int k = j * (kSlices + 1) + i;
-                ArrowV(points[k], .4f * normals[k], camera.modelview, camera.persp, vec3(1, .85f, .1f),
-                       lineWidth, head);
-            }
+        for (size_t k = 0; k < points.size(); k += kArrowEvery)
+            ArrowV(points[k], .3f * normals[k], camera.modelview, camera.persp, vec3(1, .85f, .1f), lineWidth,
+                   head);
     }
 };
 

@@ -64,10 +64,10 @@ PROBE_TEST("lights", LightsDiskIsAtTheLight) {
     EXPECT_LT(red.count, 160) << "the red disk is too big";
     EXPECT_NEAR(red.centre.x, expected.x, 1.5);
     EXPECT_NEAR(red.centre.y, expected.y, 1.5);
-    // the highlight faces the light: upper right of the sphere's centre
+    // the highlight faces the light: upper right of the face's centre
     Blob highlight = Find(image, IsHighlight, true);
     EXPECT_GT(highlight.count, 15) << "no specular highlight";
-    EXPECT_GT(highlight.centre.x, kSize / 2 + 30);
+    EXPECT_GT(highlight.centre.x, kSize / 2 + 15);
     EXPECT_GT(highlight.centre.y, kSize / 2 + 20);
 }
 
@@ -86,8 +86,8 @@ PROBE_TEST("lights", LightsDragOnDiskMovesLightAndHighlight) {
     EXPECT_NEAR(red.centre.y, to.y, 1.5);
     Blob highlight0 = Find(before, IsHighlight, true), highlight1 = Find(after, IsHighlight, true);
     EXPECT_GT(highlight1.count, 15);
-    EXPECT_GT(highlight0.centre.x, kSize / 2 + 30) << "the highlight starts on the right";
-    EXPECT_LT(highlight1.centre.x, kSize / 2 - 30) << "the highlight did not follow the light to the left";
+    EXPECT_GT(highlight0.centre.x, kSize / 2 + 15) << "the highlight starts on the right";
+    EXPECT_LT(highlight1.centre.x, kSize / 2 - 15) << "the highlight did not follow the light to the left";
     EXPECT_NEAR(highlight1.centre.y, highlight0.centre.y, 3) << "the light moved in its view plane";
 }
 
@@ -148,9 +148,9 @@ PROBE_TEST("lights", LightsColoredShowsThreeColours) {
             for (vec2 d : disks) nearDisk |= length(vec2(float(x), float(y)) - d) < 12;
             if (nearDisk) continue;
             Rgb p = Pixel(image, x, y);
-            red += p.r > 120 && p.g < 70 && p.b < 70;
-            green += p.g > 120 && p.r < 70 && p.b < 70;
-            blue += p.b > 120 && p.r < 70 && p.g < 70;
+            red += p.r > 120 && p.g < p.r - 60 && p.b < p.r - 60;
+            green += p.g > 120 && p.r < p.g - 60 && p.b < p.g - 60;
+            blue += p.b > 120 && p.r < p.b - 60 && p.g < p.b - 60;
         }
     EXPECT_GT(red, 1000) << "no red-lit region on the sphere";
     EXPECT_GT(green, 1000) << "no green-lit region on the sphere";
@@ -194,8 +194,8 @@ PROBE_TEST("lights", LightsNormalsVariantDrawsArrows) {
     };
     EXPECT_TRUE(any(180, 305, 220, 345)) << "no arrow above the sphere";
     EXPECT_TRUE(any(180, 55, 220, 95)) << "no arrow below the sphere";
-    EXPECT_TRUE(any(55, 180, 95, 220)) << "no arrow left of the sphere";
-    EXPECT_TRUE(any(305, 180, 345, 220)) << "no arrow right of the sphere";
+    EXPECT_TRUE(any(95, 180, 125, 220)) << "no arrow left of the face";
+    EXPECT_TRUE(any(275, 180, 305, 220)) << "no arrow right of the face";
 }
 
 // The demo's magnifier at 400x400: 144-pixel display at (10, 10), 8-pixel blocks (18 x 18 pixels).
