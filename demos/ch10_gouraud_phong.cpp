@@ -35,7 +35,7 @@ const char *lighting = R"(
 
 // Gouraud: the vertex shader shades; the rasterizer interpolates the colour.
 const char *gouraudVertex = R"(
-    out vec3 vColor;
+    centroid out vec3 vColor;
     void main() {
         vec3 p = (modelview * vec4(point, 1)).xyz;
         vColor = Shade(p, (modelview * vec4(normal, 0)).xyz);
@@ -43,14 +43,14 @@ const char *gouraudVertex = R"(
     }
 )";
 const char *gouraudPixel = R"(
-    in vec3 vColor;
+    centroid in vec3 vColor;
     out vec4 pColor;
     void main() { pColor = vec4(vColor, 1); }
 )";
 
 // Phong: the rasterizer interpolates point and normal; the pixel shader shades.
 const char *phongVertex = R"(
-    out vec3 vPoint, vNormal;
+    centroid out vec3 vPoint, vNormal;
     void main() {
         vPoint = (modelview * vec4(point, 1)).xyz;
         vNormal = (modelview * vec4(normal, 0)).xyz;
@@ -58,7 +58,7 @@ const char *phongVertex = R"(
     }
 )";
 const char *phongPixel = R"(
-    in vec3 vPoint, vNormal;
+    centroid in vec3 vPoint, vNormal;
     out vec4 pColor;
     void main() { pColor = vec4(Shade(vPoint, vNormal), 1); }
 )";

@@ -30,8 +30,8 @@ const char *vertexShader = R"(
     #version 410 core
     in vec3 point, normal;
     in vec2 uv;
-    out vec3 vPoint, vNormal;
-    out vec2 vuv;
+    centroid out vec3 vPoint, vNormal;
+    centroid out vec2 vuv;
     uniform mat4 modelview, persp;
     void main() {
         vPoint = (modelview * vec4(point, 1)).xyz;
@@ -45,8 +45,8 @@ const char *vertexShader = R"(
 // light grey), plus each light's highlight in its own colour.
 const char *pixelShader = R"(
     #version 410 core
-    in vec3 vPoint, vNormal;
-    in vec2 vuv;
+    centroid in vec3 vPoint, vNormal;
+    centroid in vec2 vuv;
     out vec4 pColor;
     uniform sampler2D textureImage;
     uniform int nLights = 3;

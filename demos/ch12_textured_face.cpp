@@ -31,8 +31,8 @@ const char *vertexShader = R"(
     #version 410 core
     in vec3 point, normal;
     in vec2 uv;
-    out vec3 vPoint, vNormal;
-    out vec2 vuv;
+    centroid out vec3 vPoint, vNormal;
+    centroid out vec2 vuv;
     uniform mat4 modelview, persp;
     uniform mat4 textureTransform = mat4(1);
     void main() {
@@ -46,8 +46,8 @@ const char *vertexShader = R"(
 // Phong lighting (sec. 10.1) of the texel, or of the plain colour on the back when oneSided.
 const char *pixelShader = R"(
     #version 410 core
-    in vec3 vPoint, vNormal;
-    in vec2 vuv;
+    centroid in vec3 vPoint, vNormal;
+    centroid in vec2 vuv;
     out vec4 pColor;
     uniform sampler2D textureImage;
     uniform vec3 lightPos = vec3(-2, 2, -1);       // local light, eye space, upper left in front

@@ -35,8 +35,8 @@ const char *vertexShader = R"(
     #version 410 core
     in vec3 point, normal, uAxis, vAxis;
     in vec2 uv;
-    out vec3 vPoint, vNormal, vUaxis, vVaxis;
-    out vec2 vUv;
+    centroid out vec3 vPoint, vNormal, vUaxis, vVaxis;
+    centroid out vec2 vUv;
     uniform mat4 modelview, persp;
     void main() {
         vPoint = (modelview * vec4(point, 1)).xyz;
@@ -52,8 +52,8 @@ const char *vertexShader = R"(
 // local light (eye space). mode 0: bump-mapped, 1: flat (N itself), 2: the normal map as colour.
 const char *pixelShader = R"(
     #version 410 core
-    in vec3 vPoint, vNormal, vUaxis, vVaxis;
-    in vec2 vUv;
+    centroid in vec3 vPoint, vNormal, vUaxis, vVaxis;
+    centroid in vec2 vUv;
     out vec4 pColor;
     uniform sampler2D bumpMap;
     uniform vec3 light;            // eye space

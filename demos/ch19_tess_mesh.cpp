@@ -59,7 +59,7 @@ const char *tcShader = R"(#version 410 core
 const char *teShader = R"(#version 410 core
     layout (triangles, fractional_odd_spacing, ccw) in;
     in vec3 tcPoint[], tcNormal[];
-    out vec3 tePoint, teNormal;
+    centroid out vec3 tePoint, teNormal;
     uniform mat4 modelview, persp;
     uniform float displacement = .05, frequency = 18;
     uniform bool reverseBackFaces = true;
@@ -88,7 +88,7 @@ const char *teShader = R"(#version 410 core
 
 // One-sided Phong: a normal turned away from the light gets ambient light only.
 const char *pShader = R"(#version 410 core
-    in vec3 tePoint, teNormal;
+    centroid in vec3 tePoint, teNormal;
     out vec4 pColor;
     uniform vec3 color = vec3(.9, .6, .3), light = vec3(-1, 2, 3);
     void main() {

@@ -39,8 +39,8 @@ const char *tessEvalShader = R"(
     uniform mat4 modelview, persp;
     uniform bool torus = false;
     uniform float R = 1, r = .4;   // the torus's ring and tube radii
-    out vec3 tePoint, teNormal;
-    out vec2 teUv;
+    centroid out vec3 tePoint, teNormal;
+    centroid out vec2 teUv;
     void main() {
         teUv = gl_TessCoord.st;
         float pi = 3.141592, a = 2*pi*teUv.s, ca = cos(a), sa = -sin(a);
@@ -63,8 +63,8 @@ const char *tessEvalShader = R"(
 // Textured Phong shading, two-sided: the normal is turned toward the viewer.
 const char *pixelShader = R"(
     #version 410 core
-    in vec3 tePoint, teNormal;
-    in vec2 teUv;
+    centroid in vec3 tePoint, teNormal;
+    centroid in vec2 teUv;
     out vec4 pColor;
     uniform sampler2D textureMap;
     uniform bool lines = false;

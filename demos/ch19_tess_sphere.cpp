@@ -44,8 +44,8 @@ const char *tessEvalShader = R"(
     uniform mat4 modelview, persp;
     uniform sampler2D heightField;
     uniform float displaceScale = 0;
-    out vec3 tePoint, teNormal, teEast, teNorth;
-    out vec2 teUv;
+    centroid out vec3 tePoint, teNormal, teEast, teNorth;
+    centroid out vec2 teUv;
     void main() {
         teUv = gl_TessCoord.st;
         float u = teUv.s, v = teUv.t;                 // longitude, latitude
@@ -66,8 +66,8 @@ const char *tessEvalShader = R"(
 // Texture colour, shaded by a sun with the bump map's normal (its x along east, y along north).
 const char *pixelShader = R"(
     #version 410 core
-    in vec3 tePoint, teNormal, teEast, teNorth;
-    in vec2 teUv;
+    centroid in vec3 tePoint, teNormal, teEast, teNorth;
+    centroid in vec2 teUv;
     out vec4 pColor;
     uniform sampler2D textureMap, bumpMap;
     uniform bool useBump = true, lines = false;

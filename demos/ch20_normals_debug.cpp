@@ -34,7 +34,7 @@ const char *surfaceVertexShader = R"(
     #version 410 core
     in vec3 point, normal;
     uniform mat4 modelview, persp;
-    out vec3 vPoint, vNormal;
+    centroid out vec3 vPoint, vNormal;
     void main() {
         vPoint = (modelview * vec4(point, 1)).xyz;
         vNormal = (modelview * vec4(normal, 0)).xyz;
@@ -44,7 +44,7 @@ const char *surfaceVertexShader = R"(
 
 const char *surfacePixelShader = R"(
     #version 410 core
-    in vec3 vPoint, vNormal;
+    centroid in vec3 vPoint, vNormal;
     uniform vec3 color, light = vec3(-1, 2, 3);
     out vec4 pColor;
     void main() {

@@ -37,7 +37,7 @@ const char *geometryShader = R"(
     uniform mat4 modelview, persp;
     uniform bool bipyramid = false;
     in vec3 vPoint[];
-    out vec3 gPoint, gNormal, gColor;
+    centroid out vec3 gPoint, gNormal, gColor;
     void EmitTriangle(vec3 v0, vec3 v1, vec3 v2, vec3 color) {
         vec3 n = cross(v1 - v0, v2 - v1);  // counter-clockwise seen from outside
         gNormal = normalize((modelview * vec4(n, 0)).xyz);
@@ -75,7 +75,7 @@ const char *geometryShader = R"(
 
 const char *pixelShader = R"(
     #version 410 core
-    in vec3 gPoint, gNormal, gColor;
+    centroid in vec3 gPoint, gNormal, gColor;
     uniform vec3 light = vec3(-1, 2, 3);
     out vec4 pColor;
     void main() {

@@ -41,7 +41,7 @@ const char *geometryShader = R"(
     layout (triangle_strip, max_vertices = 3) out;
     uniform mat4 persp, viewport;
     in vec3 vPoint[], vNormal[];
-    out vec3 gPoint, gNormal;
+    centroid out vec3 gPoint, gNormal;
     noperspective out vec3 gEdgeDistance;
     // Pixel position of a clip-space point.
     vec2 ScreenPoint(vec4 h) { return (viewport * vec4(h.xyz / h.w, 1)).xy; }
@@ -69,7 +69,7 @@ const char *geometryShader = R"(
 
 const char *pixelShader = R"(
     #version 410 core
-    in vec3 gPoint, gNormal;
+    centroid in vec3 gPoint, gNormal;
     noperspective in vec3 gEdgeDistance;
     uniform int mode = 0;  // 0: lines over shading, 1: lines only, 2: hidden line
     uniform float width = 1, transition = 1;

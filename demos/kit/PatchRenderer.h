@@ -19,7 +19,7 @@ public:
     bool Init() {
         const char *vs = R"(#version 410 core
             in vec3 point, normal;
-            out vec3 vPoint, vNormal;
+            centroid out vec3 vPoint, vNormal;
             uniform mat4 modelview, persp;
             void main() {
                 vPoint = (modelview * vec4(point, 1)).xyz;
@@ -28,7 +28,7 @@ public:
             })";
         // Two-sided: a patch has no inside, so the side facing the eye is lit (abs of N.L).
         const char *ps = R"(#version 410 core
-            in vec3 vPoint, vNormal;
+            centroid in vec3 vPoint, vNormal;
             out vec4 pColor;
             uniform vec3 color = vec3(.25, .45, .95);
             uniform bool lit = true;

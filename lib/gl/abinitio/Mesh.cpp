@@ -17,19 +17,23 @@ namespace {
 
 // Fixed attribute locations (as the book's mesh shader has them): 0 point, 1 normal, 2 uv.
 // The normal goes through the normal matrix, not the modelview (whose upper 3x3 skews normals under
-// non-uniform scale).
+// non-uniform scale). The varyings are centroid: under multisampling a pixel only partly covered is
+// shaded from a point inside the triangle, so no normal extrapolated past a silhouette lights it.
+// The faceted normal's derivatives come from a plain (not centroid) copy of the position: centroid
+// samples are not a pixel apart, so their differences are not the derivatives.
 const char *meshVertexShader = R"(
     #version 410 core
     layout(location = 0) in vec3 point;
     layout(location = 1) in vec3 normal;
     layout(location = 2) in vec2 uv;
-    out vec3 vPoint, vNormal, vObject;
-    out vec2 vUv;
+    centroid out vec3 vPoint, vNormal, vObject;
+    centroid out vec2 vUv;
+    out vec3 vFacetPoint;
     uniform mat4 modelview, persp;
     uniform mat3 normalMatrix;
     void main() {
         vObject = point;
-        vPoint = (modelview * vec4(point, 1)).xyz;
+        vPoint = vFacetPoint = (modelview * vec4(point, 1)).xyz;
         vNormal = normalMatrix * normal;
         vUv = uv;
         gl_Position = persp * vec4(vPoint, 1);
@@ -41,8 +45,9 @@ const char *meshVertexShader = R"(
 // faces the viewer (screen x cross screen y), so one-sided lighting flips it on back faces.
 const char *meshPixelShader = R"(
     #version 410 core
-    in vec3 vPoint, vNormal, vObject;
-    in vec2 vUv;
+    centroid in vec3 vPoint, vNormal, vObject;
+    centroid in vec2 vUv;
+    in vec3 vFacetPoint;
     out vec4 pColor;
     uniform vec3 light, color;
     uniform float amb, dif, spc, shininess;
@@ -53,7 +58,7 @@ const char *meshPixelShader = R"(
         if (useCleaver && dot(cleaver, vec4(vObject, 1)) > 0) discard;
         vec3 N;
         if (faceted) {
-            N = normalize(cross(dFdx(vPoint), dFdy(vPoint)));  // faces the viewer on every triangle
+            N = normalize(cross(dFdx(vFacetPoint), dFdy(vFacetPoint)));  // faces the viewer on every triangle
             if (!twoSided && !gl_FrontFacing) N = -N;           // one-sided: a back face points away
         } else {
             N = normalize(vNormal);                    // interpolated normals are not unit length
