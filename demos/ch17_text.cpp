@@ -30,7 +30,10 @@ const vec3 background(.96f, .95f, .9f), ink(.1f, .1f, .3f), cubeColor(.5f, .5f, 
     labelColor(.75f, .1f, .1f), curveColor(.6f, .6f, .6f), pointColor(.85f, .1f, .1f);
 
 // The lines of the default variant: font (false: Open Sans, true: Hack), size, text; laid from the
-// top down, 12 pixels from the left, each baseline one line height below the one above.
+// top down, 12 pixels from the left. Lines of different sizes are spaced by their fonts' metrics:
+// from one baseline to the next is the upper line's descent plus the lower line's ascent and its
+// font's line gap (its line height less ascent and descent), so a small line under a big one
+// clears the big one's descenders and never crowds it.
 struct TextLine {
     bool mono;
     float size;
@@ -126,11 +129,14 @@ private:
 
     // Pixel-positioned lines at the upper left; a turning cube with labelled corners at the lower right.
     void DisplayLinesAndCube(double time) {
-        float y = float(Height()) - 10, scale = TextScale();
+        float y = float(Height()) - 10, scale = TextScale(), descent = 0;
         for (int i = 0; i < int(std::size(lines)); i++) {
+            const Font &font = fonts[i];
             float size = scale * lines[i].size;
-            y -= fonts[i].LineHeight(size);
+            float gap = font.LineHeight(size) - font.Ascender(size) + font.Descender(size);
+            y -= descent + std::max(0.f, gap) + font.Ascender(size);
             fonts[i].Draw(lines[i].text, 12, y, Width(), Height(), ink, size);
+            descent = -font.Descender(size);
         }
         // the cube: centred at (.7, -.7, 0), half-size .45, turning 40 degrees a second about y
         mat4 model = Translate(.7f, -.7f, 0) * RotateY(40 * float(time)) * RotateX(20) * Scale(.45f);
