@@ -3,12 +3,15 @@
 // raised) that the mouse drags with the Mover, its control mesh in grey, the surface shaded as
 // res x res quadrilaterals (each split into two triangles; core profile has no GL_QUADS). The vertex
 // buffer is written through glMapBuffer, as the exercise asks, whenever a point moves (never from
-// Display). Points come from the control points by de Casteljau (sec. 18.2); the title bar shows the
-// largest difference from the coefficient-matrix evaluation C = M B M (sec. 18.6), which should be ~1e-7.
+// Display). Points come from the control points by de Casteljau (sec. 18.2). The two evaluations of
+// sec. 18.6 are compared in the picture: at a grid of (s, t) a dark dot marks the de Casteljau point
+// and a yellow ring the coefficient-matrix point (C = M B M), each ring round its dot, and the
+// largest difference (~1e-7) is printed in the lower left (and in the title bar).
 // Variants (Tab): lines — the same quads as line loops (the book's GL_LINE_LOOP drawing);
 // subdivide — the patch split into 4 sub-patches from 49 points (sec. 18.5), each in its own colour,
-// with the 7 x 7 control mesh; teapot — Newell's 32 teapot patches (sec. 18.3) read from
-// assets/patches/teapot.bpt and tessellated the same way.
+// with the 7 x 7 control mesh; the 49 points are the ones dragged, so a point inside one sub-patch's
+// 4 x 4 moves that sub-patch alone (fig. 18-7); teapot — Newell's 32 teapot patches (sec. 18.3) read
+// from assets/patches/teapot.bpt and tessellated the same way.
 // Keys: drag a control point to move it; drag elsewhere rotates, shift-drag moves, wheel dollies;
 // + / - : finer / coarser tessellation; R restores the initial control points and view.
 #include <algorithm>
@@ -20,6 +23,7 @@
 #include "abinitio/Camera.h"
 #include "abinitio/Demo.h"
 #include "abinitio/Draw.h"
+#include "abinitio/Text.h"
 #include "abinitio/Texture.h"  // FindAsset
 #include "abinitio/Widgets.h"
 #include "kit/PatchRenderer.h"
@@ -30,7 +34,8 @@ using namespace abinitio::kit;
 namespace {
 
 const vec3 background(.95f, .95f, .93f), meshColor(.45f, .45f, .45f), pointColor(.85f, .1f, .1f),
-    surfaceColor(.25f, .45f, .95f), lineColor(.1f, .2f, .7f), teapotColor(.85f, .6f, .25f);
+    surfaceColor(.25f, .45f, .95f), lineColor(.1f, .2f, .7f), teapotColor(.85f, .6f, .25f),
+    casteljauColor(.1f, .1f, .1f), coefficientColor(1, .85f, 0);
 // The sub-patches' colours, by sub-patch index a + 2b (BezierPatch::Subdivide).
 const vec3 subColors[4] = {vec3(1, .55f, .1f), vec3(.2f, .75f, .25f), vec3(.25f, .45f, .95f),
                            vec3(.65f, .3f, .85f)};
@@ -67,38 +72,30 @@ public:
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glEnable(GL_DEPTH_TEST);
         renderer.Use(camera.modelview, camera.persp);
-        const std::string &v = Variant();
-        if (v == "subdivide")
+        bool subdivide = VariantIs("subdivide"), lines = VariantIs("lines"), pot = VariantIs("teapot");
+        if (subdivide)
             for (int k = 0; k < 4; k++) renderer.Draw(k, subColors[k], false);
         else
-            renderer.Draw(-1,
-                          v == "teapot"  ? teapotColor
-                          : v == "lines" ? lineColor
-                                         : surfaceColor,
-                          v == "lines");
-        if (v == "teapot") return;
+            renderer.Draw(-1, pot ? teapotColor : lines ? lineColor : surfaceColor, lines);
+        if (pot) return;
         glDisable(GL_DEPTH_TEST);
         UseDrawShader(camera.fullview, Width(), Height());
-        if (v == "subdivide") {
-            vec3 q[7][7];
-            patch.Subdivide49(q);
-            for (int i = 0; i < 7; i++)
-                for (int j = 0; j < 7; j++) {
-                    if (i < 6) Line(q[i][j], q[i + 1][j], 1, vec3(.15f, .15f, .15f), .7f);
-                    if (j < 6) Line(q[i][j], q[i][j + 1], 1, vec3(.15f, .15f, .15f), .7f);
-                    Disk(q[i][j], 5, vec3(.15f, .15f, .15f));
-                }
+        // the control mesh: 4 x 4, or the subdivision's 7 x 7
+        int n = subdivide ? 7 : 4;
+        auto point = [&](int i, int j) { return subdivide ? sub49[i][j] : patch.p[i][j]; };
+        for (int i = 0; i < n; i++)
+            for (int j = 0; j < n; j++) {
+                if (i < n - 1) Line(point(i, j), point(i + 1, j), 1.5f, meshColor);
+                if (j < n - 1) Line(point(i, j), point(i, j + 1), 1.5f, meshColor);
+            }
+        DrawEvaluations();
+        for (vec3 *q : ControlPoints()) {
+            Disk(*q, subdivide ? 9.f : 12.f, pointColor);
+            if (mover.IsSet(q)) Disk(*q, 20, pointColor, 1, true);
         }
-        for (int i = 0; i < 4; i++)
-            for (int j = 0; j < 4; j++) {
-                if (i < 3) Line(patch.p[i][j], patch.p[i + 1][j], 1.5f, meshColor);
-                if (j < 3) Line(patch.p[i][j], patch.p[i][j + 1], 1.5f, meshColor);
-            }
-        for (auto &row : patch.p)
-            for (vec3 &q : row) {
-                Disk(q, 12, pointColor);
-                if (mover.IsSet(&q)) Disk(q, 20, pointColor, 1, true);
-            }
+        float size = std::clamp(Height() / 30.f, 8.f, 14.f);
+        RenderText(size * .6f, size * .6f, vec3(.1f, .1f, .1f), size,
+                   "dots: de Casteljau, rings: coefficients C = M B M; max difference %.1e", double(worst));
     }
     // Press on a control point grabs it; anywhere else starts a camera drag.
     void MouseButton(float x, float y, int button, bool down, int mods) override {
@@ -137,22 +134,58 @@ private:
     std::vector<BezierPatch> teapot;
     PatchRenderer renderer;
     int res = 16;
+    float worst = 0;  // the largest distance between the two evaluations, over a 9 x 9 grid
 
+    vec3 sub49[7][7];  // the subdivide variant's 49 control points: what its mouse drags
+
+    // The draggable control points: the patch's 16, or the 49 of the subdivision.
+    std::vector<vec3 *> ControlPoints() {
+        std::vector<vec3 *> points;
+        if (VariantIs("subdivide"))
+            for (auto &row : sub49)
+                for (vec3 &q : row) points.push_back(&q);
+        else
+            for (auto &row : patch.p)
+                for (vec3 &q : row) points.push_back(&q);
+        return points;
+    }
+    // The patches drawn: the one patch, or the 4 sub-patches, each from its 4 x 4 of the 49 points.
+    std::vector<BezierPatch> Patches() const {
+        if (!VariantIs("subdivide")) return {patch};
+        std::vector<BezierPatch> sub(4);
+        for (int a = 0; a < 2; a++)
+            for (int b = 0; b < 2; b++)
+                for (int i = 0; i < 4; i++)
+                    for (int j = 0; j < 4; j++) sub[a + 2 * b].p[i][j] = sub49[3 * a + i][3 * b + j];
+        return sub;
+    }
+    // Sec. 18.6 in the picture: each patch evaluated both ways at a grid of (s, t), a dot at the de
+    // Casteljau point and a ring at the coefficient point.
+    void DrawEvaluations() {
+        int n = VariantIs("subdivide") ? 2 : 4;
+        for (const BezierPatch &b : Patches())
+            for (int i = 0; i <= n; i++)
+                for (int j = 0; j <= n; j++) {
+                    float s = float(i) / n, t = float(j) / n;
+                    Disk(b.Point(s, t), 5, casteljauColor);
+                    Disk(b.PointFromCoefficients(s, t), 11, coefficientColor, 1, true);
+                }
+    }
     // The control point under the mouse (the nearest if several), or nullptr.
     vec3 *Pick(float x, float y) {
         vec3 *best = nullptr;
         float bestD = 1e30f;
-        for (auto &row : patch.p)
-            for (vec3 &q : row) {
-                float d = ScreenDSq(x, y, q, camera.fullview, Width(), Height());
-                if (MouseOver(x, y, q, camera.fullview, Width(), Height()) && d < bestD) best = &q, bestD = d;
-            }
+        for (vec3 *q : ControlPoints()) {
+            float d = ScreenDSq(x, y, *q, camera.fullview, Width(), Height());
+            if (MouseOver(x, y, *q, camera.fullview, Width(), Height()) && d < bestD) best = q, bestD = d;
+        }
         return best;
     }
     // The initial points and view of this variant.
     void Reset() {
         mover.Unset();
         patch = DefaultPatch();
+        patch.Subdivide49(sub49);
         bool pot = VariantIs("teapot");
         res = pot ? 8 : 16;
         camera = Camera(std::max(1, Width()), std::max(1, Height()), pot ? vec3(20, -30, 0) : vec3(-55, 0, 0),
@@ -169,17 +202,15 @@ private:
         if (VariantIs("teapot")) {
             for (const BezierPatch &b : teapot) add(b);
             if (teapot.empty() && status.empty()) status = "assets/patches/teapot.bpt not found";
-        } else if (VariantIs("subdivide")) {
-            BezierPatch sub[4];
-            patch.Subdivide(sub);
-            for (const BezierPatch &b : sub) add(b);
         } else {
-            add(patch);
-            float worst = 0;
-            for (int i = 0; i <= 8; i++)
-                for (int j = 0; j <= 8; j++)
-                    worst = std::max(worst, length(patch.Point(i / 8.f, j / 8.f) -
-                                                   patch.PointFromCoefficients(i / 8.f, j / 8.f)));
+            worst = 0;
+            for (const BezierPatch &b : Patches()) {
+                add(b);
+                for (int i = 0; i <= 8; i++)
+                    for (int j = 0; j <= 8; j++)
+                        worst = std::max(worst, length(b.Point(i / 8.f, j / 8.f) -
+                                                       b.PointFromCoefficients(i / 8.f, j / 8.f)));
+            }
             char text[100];
             std::snprintf(text, sizeof(text), "%dx%d quads; |control points - coefficients| <= %.1e", res,
                           res, double(worst));
@@ -197,8 +228,9 @@ ABINITIO_DEMO(
      .title = "Bezier patch: 16 draggable control points, shaded quads, control mesh",
      .keys = "drag a control point: move it (in the plane facing you); drag elsewhere: rotate; "
              "shift-drag: move; wheel: dolly; + / -: finer / coarser quads; R: reset; Tab: next variant",
-     .variants = {{"lines", "the quads drawn as line loops instead of shaded"},
-                  {"subdivide", "subdivision into 4 sub-patches (49 control points), one colour each"},
-                  {"teapot", "the Utah teapot: Newell's 32 patches from assets/patches/teapot.bpt"}}});
+     .variants = {
+         {"lines", "the quads drawn as line loops instead of shaded"},
+         {"subdivide", "4 sub-patches from 49 draggable control points, one colour each (fig. 18-7)"},
+         {"teapot", "the Utah teapot: Newell's 32 patches from assets/patches/teapot.bpt"}}});
 
 }  // namespace
