@@ -31,7 +31,7 @@ const char *vertexShader = R"(
     in vec3 point, normal;
     in vec2 uv;
     centroid out vec3 vPoint, vNormal;
-    centroid out vec2 vuv;
+    out vec2 vuv;
     uniform mat4 modelview, persp;
     void main() {
         vPoint = (modelview * vec4(point, 1)).xyz;
@@ -46,7 +46,7 @@ const char *vertexShader = R"(
 const char *pixelShader = R"(
     #version 410 core
     centroid in vec3 vPoint, vNormal;
-    centroid in vec2 vuv;
+    in vec2 vuv;
     out vec4 pColor;
     uniform sampler2D textureImage;
     uniform int nLights = 3;

@@ -32,7 +32,7 @@ const char *vertexShader = R"(
     in vec3 point, normal;
     in vec2 uv;
     centroid out vec3 vPoint, vNormal;
-    centroid out vec2 vuv;
+    out vec2 vuv;
     uniform mat4 modelview, persp;
     uniform mat4 textureTransform = mat4(1);
     void main() {
@@ -47,7 +47,7 @@ const char *vertexShader = R"(
 const char *pixelShader = R"(
     #version 410 core
     centroid in vec3 vPoint, vNormal;
-    centroid in vec2 vuv;
+    in vec2 vuv;
     out vec4 pColor;
     uniform sampler2D textureImage;
     uniform vec3 lightPos = vec3(-2, 2, -1);       // local light, eye space, upper left in front

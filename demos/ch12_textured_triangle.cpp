@@ -27,7 +27,7 @@ const char *vertexShader = R"(
     #version 410 core
     in vec3 point;
     in vec2 uv;
-    centroid out vec2 vuv;
+    out vec2 vuv;
     uniform mat4 modelview, persp;
     void main() {
         vuv = uv;
@@ -39,7 +39,7 @@ const char *vertexShader = R"(
 // triangle's one normal; the light lies near the eye, so head on the intensity is 1.
 const char *pixelShader = R"(
     #version 410 core
-    centroid in vec2 vuv;
+    in vec2 vuv;
     out vec4 pColor;
     uniform sampler2D textureImage;
     uniform mat4 modelview;

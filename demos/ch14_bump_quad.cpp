@@ -36,7 +36,7 @@ const char *vertexShader = R"(
     in vec3 point, normal, uAxis, vAxis;
     in vec2 uv;
     centroid out vec3 vPoint, vNormal, vUaxis, vVaxis;
-    centroid out vec2 vUv;
+    out vec2 vUv;
     uniform mat4 modelview, persp;
     void main() {
         vPoint = (modelview * vec4(point, 1)).xyz;
@@ -53,7 +53,7 @@ const char *vertexShader = R"(
 const char *pixelShader = R"(
     #version 410 core
     centroid in vec3 vPoint, vNormal, vUaxis, vVaxis;
-    centroid in vec2 vUv;
+    in vec2 vUv;
     out vec4 pColor;
     uniform sampler2D bumpMap;
     uniform vec3 light;            // eye space

@@ -40,7 +40,7 @@ const char *tessEvalShader = R"(
     uniform bool torus = false;
     uniform float R = 1, r = .4;   // the torus's ring and tube radii
     centroid out vec3 tePoint, teNormal;
-    centroid out vec2 teUv;
+    out vec2 teUv;
     void main() {
         teUv = gl_TessCoord.st;
         float pi = 3.141592, a = 2*pi*teUv.s, ca = cos(a), sa = -sin(a);
@@ -64,7 +64,7 @@ const char *tessEvalShader = R"(
 const char *pixelShader = R"(
     #version 410 core
     centroid in vec3 tePoint, teNormal;
-    centroid in vec2 teUv;
+    in vec2 teUv;
     out vec4 pColor;
     uniform sampler2D textureMap;
     uniform bool lines = false;

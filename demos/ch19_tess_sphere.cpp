@@ -45,7 +45,7 @@ const char *tessEvalShader = R"(
     uniform sampler2D heightField;
     uniform float displaceScale = 0;
     centroid out vec3 tePoint, teNormal, teEast, teNorth;
-    centroid out vec2 teUv;
+    out vec2 teUv;
     void main() {
         teUv = gl_TessCoord.st;
         float u = teUv.s, v = teUv.t;                 // longitude, latitude
@@ -67,7 +67,7 @@ const char *tessEvalShader = R"(
 const char *pixelShader = R"(
     #version 410 core
     centroid in vec3 tePoint, teNormal, teEast, teNorth;
-    centroid in vec2 teUv;
+    in vec2 teUv;
     out vec4 pColor;
     uniform sampler2D textureMap, bumpMap;
     uniform bool useBump = true, lines = false;

@@ -55,8 +55,8 @@ const char *geometryShader = R"(
     layout (triangle_strip, max_vertices = 6) out;  // 2 triangles out
     in vec3 vColor[];
     in vec2 vUv[];
-    centroid out vec3 gColor;
-    centroid out vec2 gUv;
+    out vec3 gColor;
+    out vec2 gUv;
     flat out vec4 gpos0, gpos1, gpos2, gpos3;  // the same for every vertex
     flat out vec3 gcolor0, gcolor1, gcolor2, gcolor3;
     flat out vec2 guv0, guv1, guv2, guv3;
@@ -78,8 +78,8 @@ const char *geometryShader = R"(
 
 const char *pixelShader = R"(
     #version 410 core
-    centroid in vec3 gColor;
-    centroid in vec2 gUv;
+    in vec3 gColor;
+    in vec2 gUv;
     flat in vec4 gpos0, gpos1, gpos2, gpos3;
     flat in vec3 gcolor0, gcolor1, gcolor2, gcolor3;
     flat in vec2 guv0, guv1, guv2, guv3;

@@ -83,7 +83,7 @@ public:
             uniform vec2 uvOffset = vec2(0, 0);
             uniform float uvScale = 1;
             centroid out vec3 tePoint, teNormal;
-            centroid out vec2 teUv;
+            out vec2 teUv;
             vec3 BezPoint(float t, vec3 b1, vec3 b2, vec3 b3, vec3 b4) {
                 float t2 = t * t, t3 = t * t2, T = 1 - t, T2 = T * T, T3 = T * T2;
                 return T3 * b1 + 3 * t * T2 * b2 + 3 * t2 * T * b3 + t3 * b4;
@@ -116,7 +116,7 @@ public:
         // Two-sided Phong (a patch has no inside); unlit for wireframe overlays.
         const char *ps = R"(#version 410 core
             centroid in vec3 tePoint, teNormal;
-            centroid in vec2 teUv;
+            in vec2 teUv;
             out vec4 pColor;
             uniform vec3 color = vec3(.25, .45, .95);
             uniform bool lit = true;

@@ -17,17 +17,18 @@ namespace {
 
 // Fixed attribute locations (as the book's mesh shader has them): 0 point, 1 normal, 2 uv.
 // The normal goes through the normal matrix, not the modelview (whose upper 3x3 skews normals under
-// non-uniform scale). The varyings are centroid: under multisampling a pixel only partly covered is
-// shaded from a point inside the triangle, so no normal extrapolated past a silhouette lights it.
-// The faceted normal's derivatives come from a plain (not centroid) copy of the position: centroid
-// samples are not a pixel apart, so their differences are not the derivatives.
+// non-uniform scale). The lit varyings are centroid: under multisampling a pixel only partly covered
+// is shaded from a point inside the triangle, so no normal extrapolated past a silhouette lights it.
+// What is differentiated is not centroid (centroid samples are not a pixel apart, so their
+// differences are not derivatives): the uv, which texture filtering differentiates, and a plain copy
+// of the position for the faceted normal.
 const char *meshVertexShader = R"(
     #version 410 core
     layout(location = 0) in vec3 point;
     layout(location = 1) in vec3 normal;
     layout(location = 2) in vec2 uv;
     centroid out vec3 vPoint, vNormal, vObject;
-    centroid out vec2 vUv;
+    out vec2 vUv;
     out vec3 vFacetPoint;
     uniform mat4 modelview, persp;
     uniform mat3 normalMatrix;
@@ -46,7 +47,7 @@ const char *meshVertexShader = R"(
 const char *meshPixelShader = R"(
     #version 410 core
     centroid in vec3 vPoint, vNormal, vObject;
-    centroid in vec2 vUv;
+    in vec2 vUv;
     in vec3 vFacetPoint;
     out vec4 pColor;
     uniform vec3 light, color;
