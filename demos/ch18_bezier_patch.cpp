@@ -162,13 +162,14 @@ private:
     // Sec. 18.6 in the picture: each patch evaluated both ways at a grid of (s, t), a dot at the de
     // Casteljau point and a ring at the coefficient point.
     void DrawEvaluations() {
+        float scale = std::clamp(Height() / 400.f, .4f, 2.f);  // marks in proportion to the window
         int n = VariantIs("subdivide") ? 2 : 4;
         for (const BezierPatch &b : Patches())
             for (int i = 0; i <= n; i++)
                 for (int j = 0; j <= n; j++) {
                     float s = float(i) / n, t = float(j) / n;
-                    Disk(b.Point(s, t), 5, casteljauColor);
-                    Disk(b.PointFromCoefficients(s, t), 11, coefficientColor, 1, true);
+                    Disk(b.Point(s, t), 5 * scale, casteljauColor);
+                    Disk(b.PointFromCoefficients(s, t), 11 * scale, coefficientColor, 1, true);
                 }
     }
     // The control point under the mouse (the nearest if several), or nullptr.
