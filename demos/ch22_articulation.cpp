@@ -79,11 +79,11 @@ public:
         Disk(Joint(3, vec3()), 12, vec3(0, 0, 1));
         Disk(Joint(3, vec3(0, kShade, 0)), 12, vec3(1, 0, 0));
         float size = std::clamp(float(Height()) / 24, 8.f, 16.f);
-        if (picked >= 0) DrawWidgets();
-        const char *mode = mover.IsDragging() ? "moving" : arcball.Dragging() ? "rotating" : "picked";
-        if (picked >= 0)
+        if (picked >= 0) {
+            DrawWidgets();
+            const char *mode = mover.IsDragging() ? "moving" : arcball.Dragging() ? "rotating" : "picked";
             RenderText(size * .6f, size * .6f, vec3(1, 1, 1), size, "%s: %s", partNames[picked], mode);
-        else
+        } else
             RenderText(size * .6f, size * .6f, vec3(1, 1, 1), size,
                        VariantIs("wave") ? "joints swing with time" : "click a part of the lamp");
     }
