@@ -26,7 +26,7 @@ namespace {
 const char *vertexShader = R"(
     #version 410 core
     in vec3 point, normal;
-    centroid out vec3 vPoint, vNormal;
+    out vec3 vPoint, vNormal;
     uniform mat4 modelview, persp;
     void main() {
         vPoint = (modelview * vec4(point, 1)).xyz;
@@ -38,7 +38,7 @@ const char *vertexShader = R"(
 // Phong lighting per pixel with the reflected light vector R (sec 10.1), C = a Ca + d Cd + s Cs.
 const char *pixelShader = R"(
     #version 410 core
-    centroid in vec3 vPoint, vNormal;
+    in vec3 vPoint, vNormal;
     out vec4 pColor;
     uniform vec3 lightPos;                  // local light, eye space
     uniform vec3 color;                     // diffuse (skin) colour
