@@ -28,8 +28,10 @@
 #include "abinitio/Magnifier.h"
 #include "abinitio/Widgets.h"
 #include "kit/Face.h"
+#include "kit/LightsScene.h"
 
 using namespace abinitio;
+using namespace abinitio::kit::lights_scene;  // the lights' places, StartCamera
 
 namespace {
 
@@ -83,12 +85,11 @@ struct Light {
     vec3 p, color;
 };
 
-// The exercise's default light (sec 11.5), white, drawn as a red disk as in the book.
-const vec3 kLightSource(1.7f, 1.1f, 1.3f);
 const vec3 kDiskColor(1, 0, 0);
-// The bonus's coloured lights: red upper right, green upper left, blue below, all in front.
-const Light kColoredLights[] = {
-    {{1.7f, 1.1f, 1.3f}, {1, 0, 0}}, {{-1.7f, 1.1f, 1.3f}, {0, 1, 0}}, {{0, -1.8f, 1.3f}, {0, 0, 1}}};
+// The bonus's coloured lights: red, green and blue at their places.
+const Light kColoredLights[] = {{kColoredLightPlaces[0], {1, 0, 0}},
+                                {kColoredLightPlaces[1], {0, 1, 0}},
+                                {kColoredLightPlaces[2], {0, 0, 1}}};
 
 constexpr float kFaceScale = 1.3f;  // the face spans +/-1.3, clear of the lights
 constexpr int kArrowEvery = 2;      // every other vertex gets a normal arrow
@@ -227,7 +228,7 @@ private:
     Magnifier magnifier;
     // Head on, 9 units away, so the book's light at (1.7, 1.1, 1.3) is in view (at 5 it would be
     // outside a 30-degree view); the face spans most of the window's height.
-    Camera camera{1, 1, vec3(0, 0, 0), vec3(0, 0, -9), 30};
+    Camera camera = StartCamera();
 
     // Sec 11.3: a normal arrow (ArrowV) at every kArrowEvery-th vertex, depth-tested so arrows
     // behind the face are hidden.

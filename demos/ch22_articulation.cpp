@@ -25,6 +25,7 @@
 #include "abinitio/Text.h"
 #include "abinitio/Widgets.h"
 #include "kit/ArcballArc.h"
+#include "kit/ArticulationLamp.h"
 #include "kit/Shapes.h"
 
 using namespace abinitio;
@@ -33,9 +34,7 @@ using namespace abinitio::kit;
 namespace {
 
 const vec3 background(.2f, .22f, .26f);
-// Lengths of the parts along their own y axes: each child's joint sits at its parent's far end.
-constexpr float kBaseHeight = .2f, kLower = 1.2f, kUpper = 1.f, kShade = .45f;
-const vec3 kStartAngles(30, -70, -40);  // shoulder, elbow, wrist (degrees about z)
+using namespace abinitio::kit::lamp;  // the lamp's lengths, start angles, base and view
 constexpr int kParts = 4;
 const char *partNames[kParts] = {"base", "lower arm", "upper arm", "shade"};
 
@@ -147,7 +146,7 @@ private:
     Arcball arcball;
     vec3 moverPoint;  // the picked part's origin as the Mover drags it
     int picked = -1;
-    mat4 view = Translate(0, -.1f, -7.5f) * RotateX(15) * RotateY(-30), persp;
+    mat4 view = kView, persp;
 
     // The start pose, from joint angles.
     void Reset() {
@@ -161,7 +160,7 @@ private:
         parts[1].wrtParent = Translate(0, kBaseHeight, 0) * RotateZ(a.x);
         parts[2].wrtParent = Translate(0, kLower, 0) * RotateZ(a.y);
         parts[3].wrtParent = Translate(0, kUpper, 0) * RotateZ(a.z);
-        parts[0].SetToWorld(Translate(0, -1, 0) * RotateY(turn));
+        parts[0].SetToWorld(kBasePlace * RotateY(turn));
     }
     // A point of part i, in world space.
     vec3 Joint(int i, vec3 p) const { return Vec3(parts[i].toWorld * vec4(p, 1)); }

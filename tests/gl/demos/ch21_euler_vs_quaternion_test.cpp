@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../Harness.h"
+#include "Harness.h"
 #include "abinitio/Camera.h"
 #include "abinitio/Quaternion.h"
 
