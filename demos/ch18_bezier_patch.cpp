@@ -7,13 +7,7 @@
 // sec. 18.6 are compared in the picture: at a grid of (s, t) a dark dot marks the de Casteljau point
 // and a yellow ring the coefficient-matrix point (C = M B M), each ring round its dot, and the
 // largest difference (~1e-7) is printed in the lower left (and in the title bar).
-// Variants (Tab): lines — the same quads as line loops (the book's GL_LINE_LOOP drawing);
-// subdivide — the patch split into 4 sub-patches from 49 points (sec. 18.5), each in its own colour,
-// with the 7 x 7 control mesh; the 49 points are the ones dragged, so a point inside one sub-patch's
-// 4 x 4 moves that sub-patch alone (fig. 18-7); teapot — Newell's 32 teapot patches (sec. 18.3) read
-// from assets/patches/teapot.bpt and tessellated the same way.
-// Keys: drag a control point to move it; drag elsewhere rotates, shift-drag moves, wheel dollies;
-// + / - : finer / coarser tessellation; R restores the initial control points and view.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -223,17 +217,17 @@ private:
     }
 };
 
-ABINITIO_DEMO(
-    PatchSubdivision,
-    {.id = "bezier-patch",
-     .chapter = 18,
-     .section = "18.7",
-     .title = "Bezier patch: 16 draggable control points, shaded quads, control mesh",
-     .keys = "drag a control point: move it (in the plane facing you); drag elsewhere: rotate; "
-             "shift-drag: move; wheel: dolly; + / -: finer / coarser quads; R: reset; Tab: next variant",
-     .variants = {
-         {"lines", "the quads drawn as line loops instead of shaded"},
-         {"subdivide", "4 sub-patches from 49 draggable control points, one colour each (fig. 18-7)"},
-         {"teapot", "the Utah teapot: Newell's 32 patches from assets/patches/teapot.bpt"}}});
+ABINITIO_DEMO(PatchSubdivision,
+              {.id = "bezier-patch",
+               .chapter = 18,
+               .section = "18.7",
+               .title = "Bezier patch: 16 draggable control points, shaded quads, control mesh",
+               .keys = "drag a control point: move it (in the plane facing you); drag elsewhere: rotate; "
+                       "shift-drag: move; wheel: dolly; + / -: finer / coarser quads; R: reset",
+               .variants = {
+                   {"lines", "the quads drawn as line loops instead of shaded"},
+                   {"subdivide",
+                    "4 sub-patches from 49 draggable control points, one colour each (fig. 18-7)"},
+                   {"teapot", "the Utah teapot: Newell's 32 patches from assets/patches/teapot.bpt"}}});
 
 }  // namespace

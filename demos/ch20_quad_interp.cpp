@@ -6,17 +6,9 @@
 // carries all four corners (flat), and the pixel shader computes Hormann–Tarini generalized barycentric
 // weights of the pixel with respect to the projected quad (in double precision), divides them by each
 // corner's w for perspective correction, and interpolates bilinearly: no diagonal to be seen.
-// Variants (Tab): textured — a checkerboard through the corners' uvs: the squares bend at the diagonal on
-// the left and stay in smooth rows on the right; sphere — fig. 20-12: a longitude/latitude sphere, its
-// pole tipped toward the viewer, drawn as quads with a checkerboard (2 x 2 squares per quad) and lit per
-// vertex: near the pole the quads grow trapezoidal and, at it, one edge shrinks to a point, so on the
-// left the squares kink along every diagonal and the degenerate triangle's texture is lost, while the
-// right stays smooth; perspective — fig. 20-13: a checkered square seen steeply in perspective, both
-// halves bilinear: left with the weights not corrected for perspective (the squares do not shrink with
-// distance and their diagonals curve), right corrected (divided by each corner's w).
 // Differs from the book: BarycentricWeights gives an edge shrunk to a point (a polar quad) the limit
 // tan(0/2) = 0 where the book's formula would divide 0 by 0.
-// Keys: drag rotates, shift-drag or right-drag moves, wheel dollies.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -260,7 +252,7 @@ ABINITIO_DEMO(
      .section = "20.3",
      .title =
          "Quad interpolation: two triangles (left) vs Hormann-Tarini bilinear, perspective-correct (right)",
-     .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly; Tab: next variant",
+     .keys = "drag: rotate; shift-drag or right-drag: move; wheel: dolly",
      .variants = {
          {"textured", "a checkerboard through the uvs: bent at the diagonal on the left only"},
          {"sphere", "fig. 20-12: a textured sphere's quads near its pole, triangles vs bilinear"},

@@ -8,7 +8,7 @@
 // fixed axis. Left: an oblique view; right: the side view, edge-on to that circle, where the
 // quaternion's sweeps are one straight line and the Euler sweeps bow off it. White dots ride the
 // tips at the time-driven parameter, which eases from 0 to 1 and back every 4 seconds (0.5 at 1 s).
-// Keys: Space pauses; P steps the parameter by 0.1 while paused.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -107,7 +107,7 @@ ABINITIO_DEMO(EulerVsQuaternion,
                .chapter = 21,
                .section = "21.4",
                .title = "Euler-angle vs quaternion interpolation: the wobble vs the planar sweep",
-               .keys = "Space: pause; P: step the parameter while paused",
+               .keys = "Space: pause; P: step the parameter by 0.1 while paused",
                .animates = true});
 
 }  // namespace

@@ -9,9 +9,7 @@
 // parent. Dots mark the elbow (green), the wrist (blue) and the shade's tip (red).
 // Differs from the book: the Arcball's rotation (in view axes) is turned into world axes before it
 // is applied, so a part turns the way the mouse moves under this tilted view.
-// Variants: wave — the joints swing with time (forward kinematics from angles; no dragging).
-// Keys: drag a part: rotate about its joint; drag its joint ring: move it; Q/A shoulder, W/S
-// elbow, E/D wrist (10 degrees about the joint's axis), Z/X turn the base; R resets.
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 #include <vector>

@@ -5,11 +5,11 @@
 // matrix elements. Grey ghosts stand at the keys, a line traces the whole path of the origin; the
 // red dot is the cow's origin and the green dot a point on its z axis, showing its orientation.
 // The ghosts are see-through and drawn after the moving cow, so at a key time the cow stays
-// visible inside its ghost (an equal depth does not pass GL_LESS).
-// Variants: spline — the higher-order interpolant the exercise asks for: the position follows a
-// closed Catmull-Rom spline through the keys and the orientation a Catmull-Rom spline of the keys'
-// quaternions (slerps in place of lerps), so neither turns a corner at a key (sec. 21.5).
-// Keys: Space pauses.
+// visible inside its ghost (an equal depth does not pass GL_LESS). The spline variant is the
+// higher-order interpolant the exercise asks for: the position follows a closed Catmull-Rom spline
+// through the keys and the orientation a Catmull-Rom spline of the keys' quaternions (slerps in place
+// of lerps), so neither turns a corner at a key (sec. 21.5).
+// Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -129,7 +129,7 @@ ABINITIO_DEMO(Keyframes,
                .chapter = 22,
                .section = "22.6",
                .title = "Key frames: Frame {position, scale, orientation} interpolated (slerp + position)",
-               .keys = "Space: pause; Tab: spline variant",
+               .keys = "Space: pause",
                .variants = {{"spline",
                              "Catmull-Rom position and orientation through the keys (higher order)"}},
                .animates = true});
