@@ -32,7 +32,7 @@ const char *vertexShader = R"(
     #version 410 core
     in vec3 point, normal;
     in vec2 uv;
-    out vec3 vPoint, vNormal;
+    centroid out vec3 vPoint, vNormal;
     out vec2 vuv;
     uniform mat4 modelview, persp;
     uniform mat4 textureTransform = mat4(1);
@@ -47,7 +47,7 @@ const char *vertexShader = R"(
 // Phong lighting (sec. 10.1) of the texel, or of the plain colour on the back when oneSided.
 const char *pixelShader = R"(
     #version 410 core
-    in vec3 vPoint, vNormal;
+    centroid in vec3 vPoint, vNormal;
     in vec2 vuv;
     out vec4 pColor;
     uniform sampler2D textureImage;

@@ -88,7 +88,8 @@ const char *teShader = R"(#version 410 core
     in vec3 tcPoint[], tcNormal[], tcUaxis[], tcVaxis[];
     in vec2 tcUv[];
     in float tcSeam[];
-    out vec3 tePoint, teNormal, teUaxis, teVaxis;
+    centroid out vec3 tePoint, teNormal;
+    out vec3 teUaxis, teVaxis;
     out vec2 teUv;
     uniform mat4 modelview, persp;
     uniform sampler2D heightMap;
@@ -134,7 +135,8 @@ const char *teShader = R"(#version 410 core
 // One-sided Phong (a normal turned away from the light gets ambient light only) of the texel, with the
 // bump normal of sec. 14.4 when mapped; otherwise of the plain colour with the interpolated normal.
 const char *pShader = R"(#version 410 core
-    in vec3 tePoint, teNormal, teUaxis, teVaxis;
+    centroid in vec3 tePoint, teNormal;
+    in vec3 teUaxis, teVaxis;
     in vec2 teUv;
     out vec4 pColor;
     uniform sampler2D textureMap, normalMap;

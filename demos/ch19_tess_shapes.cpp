@@ -38,7 +38,7 @@ const char *tessEvalShader = R"(
     uniform mat4 modelview, persp;
     uniform bool torus = false;
     uniform float R = 1, r = .4;   // the torus's ring and tube radii
-    out vec3 tePoint, teNormal;
+    centroid out vec3 tePoint, teNormal;
     out vec2 teUv;
     void main() {
         teUv = gl_TessCoord.st;
@@ -62,7 +62,7 @@ const char *tessEvalShader = R"(
 // Textured Phong shading, two-sided: the normal is turned toward the viewer.
 const char *pixelShader = R"(
     #version 410 core
-    in vec3 tePoint, teNormal;
+    centroid in vec3 tePoint, teNormal;
     in vec2 teUv;
     out vec4 pColor;
     uniform sampler2D textureMap;

@@ -4,6 +4,10 @@
 // stays on its 3-D point, recomputed here with the same Camera calls); the wheel moves a selected
 // light along the view, else dollies; the colored variant lights the sphere red, green and blue;
 // the normals variant draws arrows; the magnifier shows uniform blocks, and the M key toggles it.
+// The lit object is the smooth face of exercise 10.2 (a skin-coloured face, taller than wide, not a
+// sphere), and with multisampling no pixel on the face's silhouette is lit brighter than both the face
+// inside it and the background outside it (the lit varyings are centroid, so a pixel half off a
+// triangle is not shaded from outside it).
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -58,10 +62,10 @@ PROBE_TEST("lights", LightsDiskIsAtTheLight) {
     EXPECT_LT(red.count, 160) << "the red disk is too big";
     EXPECT_NEAR(red.centre.x, expected.x, 1.5);
     EXPECT_NEAR(red.centre.y, expected.y, 1.5);
-    // the highlight faces the light: upper right of the sphere's centre
+    // the highlight faces the light: upper right of the face's centre
     Blob highlight = Find(image, IsHighlight, true);
     EXPECT_GT(highlight.count, 15) << "no specular highlight";
-    EXPECT_GT(highlight.centre.x, kSize / 2 + 30);
+    EXPECT_GT(highlight.centre.x, kSize / 2 + 15);
     EXPECT_GT(highlight.centre.y, kSize / 2 + 20);
 }
 
@@ -80,8 +84,8 @@ PROBE_TEST("lights", LightsDragOnDiskMovesLightAndHighlight) {
     EXPECT_NEAR(red.centre.y, to.y, 1.5);
     Blob highlight0 = Find(before, IsHighlight, true), highlight1 = Find(after, IsHighlight, true);
     EXPECT_GT(highlight1.count, 15);
-    EXPECT_GT(highlight0.centre.x, kSize / 2 + 30) << "the highlight starts on the right";
-    EXPECT_LT(highlight1.centre.x, kSize / 2 - 30) << "the highlight did not follow the light to the left";
+    EXPECT_GT(highlight0.centre.x, kSize / 2 + 15) << "the highlight starts on the right";
+    EXPECT_LT(highlight1.centre.x, kSize / 2 - 15) << "the highlight did not follow the light to the left";
     EXPECT_NEAR(highlight1.centre.y, highlight0.centre.y, 3) << "the light moved in its view plane";
 }
 
@@ -142,9 +146,9 @@ PROBE_TEST("lights", LightsColoredShowsThreeColours) {
             for (vec2 d : disks) nearDisk |= length(vec2(float(x), float(y)) - d) < 12;
             if (nearDisk) continue;
             Rgb p = Pixel(image, x, y);
-            red += p.r > 120 && p.g < 70 && p.b < 70;
-            green += p.g > 120 && p.r < 70 && p.b < 70;
-            blue += p.b > 120 && p.r < 70 && p.g < 70;
+            red += p.r > 120 && p.g < p.r - 60 && p.b < p.r - 60;
+            green += p.g > 120 && p.r < p.g - 60 && p.b < p.g - 60;
+            blue += p.b > 120 && p.r < p.b - 60 && p.g < p.b - 60;
         }
     EXPECT_GT(red, 1000) << "no red-lit region on the sphere";
     EXPECT_GT(green, 1000) << "no green-lit region on the sphere";
@@ -188,8 +192,8 @@ PROBE_TEST("lights", LightsNormalsVariantDrawsArrows) {
     };
     EXPECT_TRUE(any(180, 305, 220, 345)) << "no arrow above the sphere";
     EXPECT_TRUE(any(180, 55, 220, 95)) << "no arrow below the sphere";
-    EXPECT_TRUE(any(55, 180, 95, 220)) << "no arrow left of the sphere";
-    EXPECT_TRUE(any(305, 180, 345, 220)) << "no arrow right of the sphere";
+    EXPECT_TRUE(any(95, 180, 125, 220)) << "no arrow left of the face";
+    EXPECT_TRUE(any(275, 180, 305, 220)) << "no arrow right of the face";
 }
 
 // The demo's magnifier at 400x400: 144-pixel display at (10, 10), 8-pixel blocks (18 x 18 pixels).
@@ -232,6 +236,58 @@ PROBE_TEST("lights", LightsMKeyTogglesMagnifier) {
     EXPECT_GT(MeanDifference(plain, magnifier), .5);
     EXPECT_LT(MeanDifference(on, magnifier), .01) << "M did not show the magnifier";
     EXPECT_LT(MeanDifference(off, plain), .01) << "M did not hide the magnifier";
+}
+
+const Rgb kBackground{46, 51, 61};
+
+bool IsBackground(Rgb p) { return Distance(p, kBackground) < 15; }
+int Brightness(Rgb p) { return p.r + p.g + p.b; }
+
+PROBE_TEST("lights", LightsLitObjectIsTheSmoothFace) {
+    Image image = Render("lights", "", kSize, kSize, 1);
+    ASSERT_FALSE(image.Empty());
+    int x0 = kSize, x1 = -1, y0 = kSize, y1 = -1;
+    for (int y = 0; y < kSize; y++)
+        for (int x = 0; x < kSize * 4 / 5; x++)  // left of the light's disk
+            if (!IsBackground(Pixel(image, x, y)))
+                x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    ASSERT_GT(x1 - x0, 80) << "nothing lit in the middle";
+    EXPECT_GT(float(y1 - y0) / float(x1 - x0), 1.25f) << "not a face: as wide as it is tall";
+    // the face of 10.2 in its skin colour, lit on the light's side (the right cheek)
+    Rgb cheek = Pixel(image, (x0 + 3 * x1) / 4, (y0 + y1) / 2);
+    EXPECT_GT(cheek.r, cheek.b + 40) << "not the skin colour";
+    EXPECT_GT(cheek.g, cheek.b + 10) << "not the skin colour";
+}
+
+// Silhouette pixels (not background, beside a background pixel) brighter by more than 60 (channel
+// sum) than both that background pixel and the pixel on the other side, inside the object.
+int SilhouetteSpecks(const Image &image, int xMax) {
+    int specks = 0;
+    const int steps[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    for (int y = 2; y < kSize - 2; y++)
+        for (int x = 2; x < xMax; x++) {
+            Rgb p = Pixel(image, x, y);
+            if (IsBackground(p)) continue;
+            for (const auto &d : steps) {
+                Rgb out = Pixel(image, x + d[0], y + d[1]), in = Pixel(image, x - d[0], y - d[1]);
+                if (IsBackground(out) && !IsBackground(in) &&
+                    Brightness(p) > std::max(Brightness(in), Brightness(out)) + 60) {
+                    specks++;
+                    break;
+                }
+            }
+        }
+    return specks;
+}
+
+PROBE_TEST("lights", LightsSilhouetteHasNoLitSpecks) {
+    for (const char *variant : {"", "colored"}) {
+        Image image = Render("lights", variant, kSize, kSize, 1);
+        ASSERT_FALSE(image.Empty());
+        // left of the red disk (the coloured lights' disks are off the face, their rims are not specks)
+        EXPECT_LE(SilhouetteSpecks(image, std::string(variant).empty() ? kSize * 4 / 5 : kSize), 2)
+            << variant;
+    }
 }
 
 }  // namespace
