@@ -220,7 +220,8 @@ ABINITIO_DEMO(TexturedFace,
                .chapter = 12,
                .section = "12.5",
                .title = "A texture-mapped face: uvs from x, y and a textureTransform that aligns the photo",
-               .keys = "X/shift-X, Y/shift-Y: move the texture; S/shift-S: scale it, V/shift-V: its height (vertical scale); "
+               .keys = "X/shift-X, Y/shift-Y: move the texture; S/shift-S: scale it, V/shift-V: its height "
+                       "(vertical scale); "
                        "R: reset; T: photo / UV test image; U: lighting on/off; B: turn the face around; "
                        "drag: rotate; shift-drag: move; wheel: dolly",
                .variants = {{"one-sided", "texture on the front only; the back is plain (sec. 12.4)"}}});

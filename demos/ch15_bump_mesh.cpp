@@ -232,15 +232,18 @@ private:
     }
 };
 
-ABINITIO_DEMO(BumpMesh,
-              {.id = "bump-mesh",
-               .chapter = 15,
-               .section = "15.6",
-               .title = "Bump-mapped mesh: U/V axes per vertex, bump map from a depth map, movable light",
-               .keys = "drag the light's disk: move it; wheel: move the selected light along the view (else "
-                       "dolly); drag elsewhere: rotate, shift-drag: move; D / shift-D: deeper / shallower "
-                       "bumps (depth incline)",
-               .variants = {{"plain", "the same textured mesh and light without the bump map"},
-                            {"normals", "the bump map itself through the uvs (RGB from GetNormals; flat skin is (127, 127, 255))"}}});
+ABINITIO_DEMO(
+    BumpMesh,
+    {.id = "bump-mesh",
+     .chapter = 15,
+     .section = "15.6",
+     .title = "Bump-mapped mesh: U/V axes per vertex, bump map from a depth map, movable light",
+     .keys = "drag the light's disk: move it; wheel: move the selected light along the view (else "
+             "dolly); drag elsewhere: rotate, shift-drag: move; D / shift-D: deeper / shallower "
+             "bumps (depth incline)",
+     .variants = {
+         {"plain", "the same textured mesh and light without the bump map"},
+         {"normals",
+          "the bump map itself through the uvs (RGB from GetNormals; flat skin is (127, 127, 255))"}}});
 
 }  // namespace

@@ -124,10 +124,11 @@ private:
     }
 };
 
-ABINITIO_DEMO(ArcballRotation, {.id = "arcball",
-                            .chapter = 21,
-                            .section = "21.6",
-                            .title = "The quaternion arcball: the virtual sphere, the drag arc, the rotation",
-                            .keys = "drag: rotate (outside the circle: roll); R: reset"});
+ABINITIO_DEMO(ArcballRotation,
+              {.id = "arcball",
+               .chapter = 21,
+               .section = "21.6",
+               .title = "The quaternion arcball: the virtual sphere, the drag arc, the rotation",
+               .keys = "drag: rotate (outside the circle: roll); R: reset"});
 
 }  // namespace

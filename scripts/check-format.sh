@@ -11,7 +11,7 @@ cd "$ROOT"
 
 FOLDERS=(lib demos tool tests bench)
 # The book's code as printed is left as the book sets it out.
-AS_PRINTED='^tool/templates/book\.'
+AS_PRINTED='^tool/templates/'  # the book's code as printed, and templates with @PLACEHOLDERS@
 
 if (($#)); then
   # From where this branch left BASE, so that what BASE changed since is not counted as ours.

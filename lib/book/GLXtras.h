@@ -1,8 +1,8 @@
 // GLXtras.h: the book's GLSL conveniences (sec. 2.3): compile and link shaders, set uniforms and
 // vertex attributes by name, report GL errors; without the abinitio:: prefix. Brings in VecMat.h.
 #pragma once
-#include "abinitio/GLXtras.h"
 #include "VecMat.h"
+#include "abinitio/GLXtras.h"
 
 using abinitio::AttributeLocation;
 using abinitio::CompileShaderViaCode;

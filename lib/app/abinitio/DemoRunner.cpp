@@ -1,6 +1,5 @@
 #include "abinitio/DemoRunner.h"
 
-
 #include "abinitio/Draw.h"
 
 namespace abinitio {

@@ -21,15 +21,16 @@
 namespace abinitio {
 
 // Demos get GLFW's key codes unchanged: the Key names (Events.h) must be GLFW's values.
-static_assert(Key::Space == GLFW_KEY_SPACE && Key::Escape == GLFW_KEY_ESCAPE && Key::Enter == GLFW_KEY_ENTER &&
-              Key::Tab == GLFW_KEY_TAB && Key::Backspace == GLFW_KEY_BACKSPACE && Key::Delete == GLFW_KEY_DELETE &&
+static_assert(Key::Space == GLFW_KEY_SPACE && Key::Escape == GLFW_KEY_ESCAPE &&
+              Key::Enter == GLFW_KEY_ENTER && Key::Tab == GLFW_KEY_TAB &&
+              Key::Backspace == GLFW_KEY_BACKSPACE && Key::Delete == GLFW_KEY_DELETE &&
               Key::Right == GLFW_KEY_RIGHT && Key::Left == GLFW_KEY_LEFT && Key::Down == GLFW_KEY_DOWN &&
-              Key::Up == GLFW_KEY_UP && Key::PageUp == GLFW_KEY_PAGE_UP && Key::PageDown == GLFW_KEY_PAGE_DOWN &&
-              Key::Home == GLFW_KEY_HOME && Key::End == GLFW_KEY_END && Key::F1 == GLFW_KEY_F1 &&
-              Key::F12 == GLFW_KEY_F12 && Key::KeypadSubtract == GLFW_KEY_KP_SUBTRACT &&
-              Key::KeypadAdd == GLFW_KEY_KP_ADD && Key::LeftShift == GLFW_KEY_LEFT_SHIFT &&
-              Key::LeftControl == GLFW_KEY_LEFT_CONTROL && Key::RightShift == GLFW_KEY_RIGHT_SHIFT &&
-              Key::RightControl == GLFW_KEY_RIGHT_CONTROL);
+              Key::Up == GLFW_KEY_UP && Key::PageUp == GLFW_KEY_PAGE_UP &&
+              Key::PageDown == GLFW_KEY_PAGE_DOWN && Key::Home == GLFW_KEY_HOME && Key::End == GLFW_KEY_END &&
+              Key::F1 == GLFW_KEY_F1 && Key::F12 == GLFW_KEY_F12 &&
+              Key::KeypadSubtract == GLFW_KEY_KP_SUBTRACT && Key::KeypadAdd == GLFW_KEY_KP_ADD &&
+              Key::LeftShift == GLFW_KEY_LEFT_SHIFT && Key::LeftControl == GLFW_KEY_LEFT_CONTROL &&
+              Key::RightShift == GLFW_KEY_RIGHT_SHIFT && Key::RightControl == GLFW_KEY_RIGHT_CONTROL);
 static_assert(ModShift == GLFW_MOD_SHIFT && ModControl == GLFW_MOD_CONTROL && ModAlt == GLFW_MOD_ALT);
 static_assert(MouseLeft == GLFW_MOUSE_BUTTON_LEFT && MouseRight == GLFW_MOUSE_BUTTON_RIGHT &&
               MouseMiddle == GLFW_MOUSE_BUTTON_MIDDLE);
@@ -39,9 +40,9 @@ namespace {
 // One window per GL profile, made when first needed; switching profiles hides one and shows the
 // other (never destroys a window mid-run, so no callback or GL resource outlives its window).
 struct App {
-    GLFWwindow *windows[2] = {nullptr, nullptr};  // indexed by Profile
+    GLFWwindow *windows[2] = {nullptr, nullptr};     // indexed by Profile
     std::unique_ptr<ContextResources> resources[2];  // each window's context's, current with it
-    GLFWwindow *window = nullptr;                 // the one showing
+    GLFWwindow *window = nullptr;                    // the one showing
     Profile profile = Profile::Core;
     DemoRunner runner;
     Clock clock;

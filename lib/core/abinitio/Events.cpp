@@ -22,7 +22,7 @@ int KeyFromName(const std::string &name) {
         {"space", Key::Space},         {"tab", Key::Tab},      {"enter", Key::Enter},
         {"escape", Key::Escape},       {"up", Key::Up},        {"down", Key::Down},
         {"left", Key::Left},           {"right", Key::Right},  {"pageup", Key::PageUp},
-        {"pagedown", Key::PageDown},  {"home", Key::Home},    {"end", Key::End},
+        {"pagedown", Key::PageDown},   {"home", Key::Home},    {"end", Key::End},
         {"backspace", Key::Backspace}, {"delete", Key::Delete}};
     std::string lower = name;
     for (char &c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));

@@ -55,8 +55,7 @@ PROBE_TEST("tess-mesh", SilhouetteIsThePlainMeshsAndGrowsWithDisplacement) {
     int flatArea = CountPixels(flat, NotCleared), bumpyArea = CountPixels(bumpy, NotCleared);
     printf("tess-mesh silhouette: flat %d, displaced %d pixels\n", flatArea, bumpyArea);
     EXPECT_GT(bumpyArea, flatArea * 105 / 100) << "displacement along the normals grows the silhouette";
-    EXPECT_GT(Count(bumpy, Grow(mask, -2), true, NotCleared), inside * 995 / 1000)
-        << "and never shrinks it";
+    EXPECT_GT(Count(bumpy, Grow(mask, -2), true, NotCleared), inside * 995 / 1000) << "and never shrinks it";
     EXPECT_GT(Count(bumpy, Grow(mask, 3), false, NotCleared), 500) << "beyond the plain silhouette";
 }
 
