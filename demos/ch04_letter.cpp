@@ -2,6 +2,7 @@
 // A capital F of 10 vertices and 8 triangles (demos/kit/Letter.h), each vertex its own colour,
 // made unit size by SetUnitSize and drawn on white with glDrawElements from an element buffer.
 // Triangle edges meet only at vertices, so the interpolated colours have no seams.
+// Differs from the book: the indices are in an element buffer (the core profile's way), not a client array.
 // Keys and variants: see the registration below.
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"

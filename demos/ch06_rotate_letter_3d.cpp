@@ -8,6 +8,7 @@
 // it shows foreshortened, and after half a turn about Y or X it is seen mirrored from behind.
 // "Ups and Downs": mouse y here is already up (origin lower left), so dragging up moves the
 // letter up, and a vertical drag turns the side under the cursor the way the cursor goes.
+// Differs from the book: shift-drag moves by the window's size, not tranSpeed .01/pixel: it keeps up.
 // Keys and variants: see the registration below.
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"

@@ -6,6 +6,7 @@
 // (the book's Camera(winWidth/2, winHeight, ...)), so its aspect ratio and arcball fit one
 // viewport; a drag in either half works the same.
 // It starts with the rotation (15, -30, 0) of cube-persp's starting view, so the two match.
+// Differs from the book: no glLineWidth(5) in the core profile, so each face's loop is Draw.h's thick Lines.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>

@@ -4,6 +4,7 @@
 // shading — Phong's lighting evaluated per vertex in the vertex shader and the colour interpolated,
 // so the highlight is dim and polygonal (it falls between vertices). Right: Phong shading — the normal
 // interpolated and re-unitized per pixel, so the highlight is round and bright.
+// Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>

@@ -9,7 +9,10 @@
 // ArrowV (sec 11.3) draws 3-D, depth-tested lines with a 2-D-looking head at the face's vertices; the
 // Magnifier (sec 11.4) starts on the face's lit cheek edge and enlarges its window as squares in the
 // lower left. The lit varyings are `centroid`: with multisampling a pixel half off a triangle would
-// otherwise evaluate its normal outside it, and along a silhouette the two-sided test lights such pixels.
+// otherwise evaluate its normal outside it, and along a silhouette the two-sided test lights such pixels;
+// the sphere variant, whose whole outline is such a fold, is the probe of it.
+// Differs from the book: the bonus's diffuse term is tinted by each light's colour, to show where each falls.
+// Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
@@ -26,6 +29,7 @@
 #include "abinitio/Widgets.h"
 #include "kit/Face.h"
 #include "kit/LightsScene.h"
+#include "kit/Shapes.h"
 
 using namespace abinitio;
 using namespace abinitio::kit::lights_scene;  // the lights' places, StartCamera
@@ -97,25 +101,15 @@ public:
     bool Init() override {
         program.Reset(LinkProgramViaCode(&vertexShader, &pixelShader));
         if (!program) return Fail("cannot build the shader program");
-        std::vector<int3> triangles;
         std::string why;
-        if (!kit::SmoothFace(points, normals, triangles, why, kFaceScale)) return Fail(why);
-        // One buffer: the points, then the normals (sec 10.2's layout).
-        size_t sizePts = points.size() * sizeof(vec3);
-        vao.Create();
-        vertices.Create(GL_ARRAY_BUFFER, nullptr, 2 * sizePts);
-        glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(sizePts), points.data());
-        glBufferSubData(GL_ARRAY_BUFFER, GLintptr(sizePts), GLsizeiptr(sizePts), normals.data());
-        elements.Create(GL_ELEMENT_ARRAY_BUFFER, triangles.data(), triangles.size() * sizeof(int3));
-        VertexAttribPointer(program, "point", 3, 0, size_t(0));
-        VertexAttribPointer(program, "normal", 3, 0, sizePts);
-        glBindVertexArray(0);
-        nTriangles = triangles.size();
+        if (!BuildSurface(why)) return Fail(why);
         VariantChanged();
         return true;
     }
     // Each variant starts from its own lights, an unmoved view and no selection.
     void VariantChanged() override {
+        std::string why;
+        if (!BuildSurface(why)) status = why;
         lights.clear();
         if (VariantIs("colored"))
             lights.assign(std::begin(kColoredLights), std::end(kColoredLights));
@@ -213,6 +207,7 @@ private:
     Buffer vertices, elements;
     std::vector<vec3> points, normals;  // the face's vertices and their unit normals
     size_t nTriangles = 0;
+    bool showsSphere = false;  // which surface is buffered
     std::vector<Light> lights;
     Mover mover;             // repositions the picked light
     void *picked = nullptr;  // &light.p, &camera, &magnifier or nullptr (as the book's `picked`)
@@ -222,6 +217,35 @@ private:
     // outside a 30-degree view); the face spans most of the window's height.
     Camera camera = StartCamera();
 
+    // Buffers the variant's surface unless it is the one buffered: the face of 10.2, or (sphere) a
+    // smooth sphere, whose whole outline is a fold where the surface turns away from the eye.
+    bool BuildSurface(std::string &why) {
+        bool sphere = VariantIs("sphere");
+        if (nTriangles && sphere == showsSphere) return true;
+        std::vector<int3> triangles;
+        if (sphere) {
+            const float radius = 1.2f;  // clear of the lights, as the face is
+            kit::shapes::Geometry g = kit::shapes::Sphere(radius, 64, 32);
+            points = g.points;
+            triangles = g.triangles;
+            normals.clear();
+            for (vec3 p : points) normals.push_back(p / radius);
+        } else if (!kit::SmoothFace(points, normals, triangles, why, kFaceScale))
+            return false;
+        // One buffer: the points, then the normals (sec 10.2's layout).
+        size_t sizePts = points.size() * sizeof(vec3);
+        vao.Create();
+        vertices.Create(GL_ARRAY_BUFFER, nullptr, 2 * sizePts);
+        glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(sizePts), points.data());
+        glBufferSubData(GL_ARRAY_BUFFER, GLintptr(sizePts), GLsizeiptr(sizePts), normals.data());
+        elements.Create(GL_ELEMENT_ARRAY_BUFFER, triangles.data(), triangles.size() * sizeof(int3));
+        VertexAttribPointer(program, "point", 3, 0, size_t(0));
+        VertexAttribPointer(program, "normal", 3, 0, sizePts);
+        glBindVertexArray(0);
+        nTriangles = triangles.size();
+        showsSphere = sphere;
+        return true;
+    }
     // Sec 11.3: a normal arrow (ArrowV) at every kArrowEvery-th vertex, depth-tested so arrows
     // behind the face are hidden.
     void DrawNormals() {
@@ -245,6 +269,8 @@ ABINITIO_DEMO(
      .variants = {
          {"colored", "bonus \"Multiple Lights\": red, green and blue lights, each draggable, summed"},
          {"normals", "sec 11.3: surface normals drawn as arrows (ArrowV) at the vertices"},
-         {"magnifier", "sec 11.4: the Magnifier shows enlarged pixels; drag its yellow source outline"}}});
+         {"magnifier", "sec 11.4: the Magnifier shows enlarged pixels; drag its yellow source outline"},
+         {"sphere",
+          "a smooth sphere in place of the face: its dark outline shows no lit specks (centroid)"}}});
 
 }  // namespace

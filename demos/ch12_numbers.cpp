@@ -5,6 +5,7 @@
 //     for (int n = 0; n < nPoints; n++) Number(points[n], camera.fullview, n, vec3(1, 0, 0), 12);
 // i.e. in red at 12 pixels, with the number's baseline starting at the vertex's projection. Number
 // draws from a texture of glyphs (Text.h's one atlas, ch. 17) rather than the book's image of digits.
+// Differs from the book: Number draws from Text.h's glyph atlas (ch. 17), not the book's image of digits.
 // Keys and variants: see the registration below.
 #include <iterator>
 #include <set>

@@ -5,6 +5,7 @@
 // compensate for the dimmer one-sided shading; each adds white diffuse light and a specular highlight
 // in its own colour. The lights are shown as small disks of their colour.
 // The default has both texture and highlights (figure 12-8 right).
+// Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <cmath>
 #include <cstddef>

@@ -9,8 +9,8 @@
 // mesh's eyes and its mouth on the mesh's mouth: they are solved from those three features, measured
 // in the photo, and the mesh's eye and mouth vertices. T switches to the numbered UV test image, shown
 // with the identity transform (so the raw uvs show), and U turns lighting off so only the texel shows.
-// Differs from the book: the scale has an x and a y factor, not one s, since the photo's face is
-// shorter than the mesh's (with one s the eyes align but the photo's mouth lands on the upper lip).
+// Differs from the book: textureTransform scales x and y apart (with one s the mouth lands on the upper lip).
+// Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <string>
 #include <vector>

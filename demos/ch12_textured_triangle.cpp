@@ -13,6 +13,7 @@
 // GetNormals(filename), with its paired colour map as the texture; the triangle's U and V axes are
 // sec. 14.2's M = P Invert(T). (A variant of this demo rather than of bump-quad, as the exercise
 // applies ch. 14 to the textured triangle.)
+// Differs from the book: the photo is assets/textures/chelsea.png, not the book's parrots.
 // Keys and variants: see the registration below.
 #include <string>
 

@@ -4,6 +4,8 @@
 // aliased far) and GL_LINEAR_MIPMAP_LINEAR (sec 13.7: far squares blur to an even grey). One texture
 // with glGenerateMipmap, three sampler objects. The floor slides toward the viewer with time, since
 // aliasing shows most in motion.
+// Differs from the book: three sampler objects (glSamplerParameteri) filter one texture, not glTexParameteri.
+// Differs from the book: a checkerboard floor to the horizon stands in for the teacup of figs. 13-7 to 13-15.
 // Keys and variants: see the registration below.
 #include <algorithm>
 
@@ -102,7 +104,8 @@ private:
         floorBuffer.Create(GL_ARRAY_BUFFER, quad, sizeof(quad));
         VertexAttribPointer(floorProgram, "point", 3, 0, size_t(0));
         glBindVertexArray(0);
-        checker = LoadTexture(Checkerboard(512, 32), 0, true);  // glGenerateMipmap (sec 13.7)
+        checker = LoadTexture(Checkerboard(512, 32), 0, false);  // left bound on texture unit 0
+        glGenerateMipmap(GL_TEXTURE_2D);                         // sec 13.7: the blurred levels
         GLint filters[3][2] = {
             {GL_NEAREST, GL_NEAREST}, {GL_LINEAR, GL_LINEAR}, {GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR}};
         for (int i = 0; i < 3; i++) {

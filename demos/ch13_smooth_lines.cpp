@@ -4,6 +4,7 @@
 // off), or super-sampled instead (key S). Each half is rendered into its own RenderTarget and copied
 // to the screen pixel for pixel (kit/AntialiasHalves.h); below each half a Magnifier (sec 11.4)
 // shows the same window of the cube's front bottom edge enlarged.
+// Differs from the book: each half is drawn into an offscreen RenderTarget, so one window shows both at once.
 // Keys and variants: see the registration below.
 #include <cmath>
 #include <vector>

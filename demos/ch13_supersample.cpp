@@ -6,6 +6,7 @@
 // rendered into its own RenderTarget and copied to the screen pixel for pixel (kit/AntialiasHalves.h).
 // Below each half a Magnifier (sec 11.4) shows the same window of the letter's stem edge enlarged:
 // blocks of two values at left, graded blends at right.
+// Differs from the book: RenderTargets of 1 and N samples, not glfwWindowHint(GLFW_SAMPLES): both at once.
 // Keys and variants: see the registration below.
 #include <cmath>
 #include <vector>

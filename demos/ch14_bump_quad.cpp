@@ -8,6 +8,8 @@
 // one: only its shading shows the waves, which face the light on one side and turn away on the other.
 // The light is a point light drawn as a red Disk, moved by the Mover (sec 11.2) as in the exercise
 // of sec 11.5, and the lit slopes of the waves follow it.
+// Differs from the book: the normal map stores z as (n.z+1)/2 too, so BumpNormal decodes all of it as 2b-1.
+// Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>

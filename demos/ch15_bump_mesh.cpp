@@ -9,6 +9,8 @@
 // takes it into the local frame U, V, N (TransformToLocal), Phong-shades with it and colours with the
 // texture (texture unit 0, bump map unit 1). The light is the red disk: drag it (the Mover, sec. 11.2)
 // and the relief shows as in figure 15-3.
+// Differs from the book: Spot the cow, with a depth map derived from its texture, stands in for the teacup.
+// Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <cstdio>
@@ -36,7 +38,7 @@ const char *vertexShader = R"(
     #version 410 core
     in vec3 point, normal, uAxis, vAxis;
     in vec2 uv;
-    out vec3 vPoint, vNormal, vUaxis, vVaxis;
+    centroid out vec3 vPoint, vNormal, vUaxis, vVaxis;
     out vec2 vUv;
     uniform mat4 modelview, persp;
     void main() {
@@ -53,7 +55,7 @@ const char *vertexShader = R"(
 // times the texel. mode 0: bump-mapped, 1: plain (N itself), 2: the bump map as colour.
 const char *pixelShader = R"(
     #version 410 core
-    in vec3 vPoint, vNormal, vUaxis, vVaxis;
+    centroid in vec3 vPoint, vNormal, vUaxis, vVaxis;
     in vec2 vUv;
     out vec4 pColor;
     uniform sampler2D textureMap, normalMap;

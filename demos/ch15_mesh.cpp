@@ -1,18 +1,22 @@
 // ch15_mesh.cpp — Mesh from File (book sections 15.1-15.5)
-// Keenan Crane's "Spot" cow (assets/meshes/spot, public domain), read from its OBJ file by the Mesh
-// class (sec 15.2: v/vt triplets become shared vertices, one VBO of points, normals and uvs, one EBO),
-// fitted into +/-1 and Phong shaded in eye space with normals through the normal matrix. The corner
-// shows the Euler characteristic V-E+F and the genus computed from the mesh (sec 15.4): 2 and 0 for
-// this closed, sphere-like surface. STL files (the stl variants) have one normal per facet and no uvs,
-// so they are shown faceted.
+// Keenan Crane's "Spot" cow (assets/meshes/spot, public domain), read from its OBJ file by the book's
+// ReadAsciiObj (sec 15.2: v/vt triplets become shared vertices), buffered by the Mesh class (one VBO
+// of points, normals and uvs, one EBO), fitted into +/-1 and Phong shaded in eye space with normals
+// through the normal matrix. The corner shows the Euler characteristic V-E+F and the genus computed
+// from the mesh (sec 15.4): 2 and 0 for this closed, sphere-like surface. STL files (the stl variants,
+// read by ReadSTL, sec 15.1) have one normal per facet and no uvs, so they are shown faceted.
+// Differs from the book: the Mesh class buffers and draws; its lit varyings are `centroid` (outline pixels).
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <string>
+#include <vector>
 
 #include "abinitio/Camera.h"
 #include "abinitio/CameraControl.h"
 #include "abinitio/Demo.h"
 #include "abinitio/Mesh.h"
+#include "abinitio/MeshBasics.h"
+#include "abinitio/MeshIO.h"
 #include "abinitio/Text.h"
 #include "abinitio/Texture.h"
 
@@ -87,7 +91,21 @@ private:
         std::string path = FindAsset(file);
         if (path.empty()) return *error = std::string("cannot find asset ") + file, false;
         if (path == mesh.file) return true;
-        if (!mesh.Read(path, error)) return false;
+        // The book's readers (Mesh.h): ReadAsciiObj gives shared vertices, one per v/vn/vt triplet,
+        // and the triangles that index them (sec 15.2); ReadSTL (sec 15.1), here the form that welds
+        // identical points, so V-E+F counts a closed mesh. Then unit size (sec 10.2); Mesh buffers them.
+        std::vector<vec3> points, normals;
+        std::vector<vec2> uvs;
+        std::vector<int3> triangles;
+        bool read = file == meshFile ? ReadAsciiObj(path, points, triangles, &normals, &uvs, error)
+                                     : ReadSTL(path, points, triangles, error);
+        if (!read) return false;
+        SetUnitSize(points);
+        // no normals in the file: average them per position, so a uv seam stays smooth
+        if (normals.size() != points.size()) SetVertexNormalsByPosition(points, triangles, normals);
+        if (!mesh.Set(points, triangles, &normals, &uvs))
+            return *error = path + ": bad triangle index", false;
+        mesh.file = path;
         euler = mesh.Euler();
         genus = mesh.Genus();
         return true;

@@ -10,6 +10,7 @@
 // ctrl-S saves the scene and ctrl-L loads it. The scene file ($ABINITIO_SCENE, else ./abinitio.scene;
 // format in SceneFile.h) is written to a temporary file and renamed over, so it is never half-written;
 // a missing or malformed scene is reported by file and line and the current scene stays as it was.
+// Differs from the book: no file dialog: O adds the shipped Spot (a scene file may name any OBJ or STL).
 // Keys and variants: see the registration below.
 #include <GLFW/glfw3.h>
 

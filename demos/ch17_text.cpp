@@ -7,6 +7,7 @@
 // equal arc-length steps, the frame's up-axis kept on the viewer's side of the curve's plane
 // (UprightFrame); the book's v, n, b frame (normal toward the centre of curvature) instead flips the
 // characters past the inflection, which is what the bonus asks about.
+// Differs from the book: along the curve the up-axis stays on the viewer's side (UprightFrame), not v, n, b.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>

@@ -7,6 +7,8 @@
 // sec. 18.6 are compared in the picture: at a grid of (s, t) a dark dot marks the de Casteljau point
 // and a yellow ring the coefficient-matrix point (C = M B M), each ring round its dot, and the
 // largest difference (~1e-7) is printed in the lower left (and in the title bar).
+// Differs from the book: no GL_QUADS in the core profile, so each quadrilateral is two triangles.
+// Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <cstdio>

@@ -4,6 +4,8 @@
 // shaded, is the sum of the two ruled surfaces between opposite boundaries minus the bilinear surface
 // of the corners, so it interpolates all four curves; unlike a Bézier patch it has no interior control
 // points. Its quads are written to the vertex buffer through glMapBuffer whenever a point moves.
+// Differs from the book: no GL_QUADS in the core profile, so each quadrilateral is two triangles.
+// Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <vector>

@@ -8,6 +8,7 @@
 // the count (a GL_PRIMITIVES_GENERATED query) and the levels' range.
 // Sub-quads (sec 19.5) are drawn with uvOffset and uvScale, each at level 32 and tinted in a
 // checkerboard, to go beyond one patch's GL_MAX_TESS_GEN_LEVEL.
+// Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <cstdio>

@@ -4,6 +4,7 @@
 // primitive; the tessellation evaluation shader computes every point and normal (sec 19.3). Where a
 // patch boundary collapses to a point (the lid's knob, the bottom) the shader takes the normal a step
 // inside the patch, so the shading has no black spot there. The title bar shows the triangles made.
+// Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>

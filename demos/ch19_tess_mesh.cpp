@@ -15,6 +15,9 @@
 // sides would read the height map at different uvs, so on an edge between two seam vertices the height
 // is blended from the corners' heights, averaged per position (the book does not say how it keeps the
 // whistle's seams shut).
+// Differs from the book: Spot the cow, its height map derived from its texture, stands in for the whistle.
+// Differs from the book: back faces' normals are reversed by the evaluation shader: one pass, not two.
+// Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>

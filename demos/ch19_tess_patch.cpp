@@ -5,6 +5,7 @@
 // generates, from four curves in s and then one in t (not the coefficient form of sec 18.6). Moving a
 // point re-sends 16 uniforms instead of re-tessellating on the CPU. The title bar shows the level and
 // the triangles generated (a GL_PRIMITIVES_GENERATED query).
+// Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include "abinitio/CameraControl.h"
 #include "abinitio/Demo.h"
 #include "abinitio/Draw.h"
+#include "abinitio/GLXtras.h"
 #include "abinitio/Widgets.h"
 #include "kit/GpuBezier.h"
 #include "kit/PatchViews.h"
@@ -38,19 +40,27 @@ public:
         glClearColor(background.x, background.y, background.z, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glEnable(GL_DEPTH_TEST);
-        gpu.Use(camera.modelview, camera.persp, Width(), Height(), float(level));
+        gpu.Use(camera.modelview, camera.persp, Width(), Height(), float(level));  // program and view
         gpu.Color(surfaceColor);
+        // Sec. 19.3's calls: a four-sided patch at the default levels (no control shader), its 16
+        // control points as the uniform array pts, and one patch drawn (later demos use kit::GpuBezier).
+        float outer[] = {float(level), float(level), float(level), float(level)};
+        float inner[] = {float(level), float(level)};
+        glPatchParameteri(GL_PATCH_VERTICES, 4);
+        glPatchParameterfv(GL_PATCH_DEFAULT_OUTER_LEVEL, outer);
+        glPatchParameterfv(GL_PATCH_DEFAULT_INNER_LEVEL, inner);
+        SetUniform3v(gpu.program, "pts", 16, &patch.p[0][0].x);
         bool lines = VariantIs("lines");
         // push the fill back so the wireframe drawn over it wins the depth test
         if (lines) glEnable(GL_POLYGON_OFFSET_FILL), glPolygonOffset(1, 1);
         gpu.BeginCount();
-        gpu.Draw(patch);
+        glDrawArrays(GL_PATCHES, 0, 4);
         GLuint triangles = gpu.EndCount();
         glDisable(GL_POLYGON_OFFSET_FILL);
         if (lines) {
             glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
             gpu.Color(wireColor, false);
-            gpu.Draw(patch);
+            glDrawArrays(GL_PATCHES, 0, 4);
             glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
         }
         char text[80];

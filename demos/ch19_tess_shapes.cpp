@@ -6,6 +6,7 @@
 // shape (the exercise's bonus: a texture other than Earth). Two-sided lighting lights the tube's
 // inside as seen through its open ends. The title bar shows the level and the triangles that
 // GL_PRIMITIVES_GENERATED counted (2 x level x level).
+// Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <string>

@@ -7,6 +7,8 @@
 // Himalaya and Andes rise above the silhouette. The globe turns (west to east) about its tilted axis,
 // lit by a sun at the upper left. The title bar shows the level and the triangles counted by
 // GL_PRIMITIVES_GENERATED (2 x level x level for the one patch).
+// Differs from the book: the displacement is exaggerated, so the Himalaya and Andes rise above the outline.
+// Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <string>

@@ -9,9 +9,9 @@
 // as the book sets them, so no control shader is needed; Display makes sec. 19.1's calls itself
 // (glPatchParameterfv, glPatchParameteri(GL_PATCH_VERTICES, 4), glDrawArrays(GL_PATCHES, 0, 4)). The
 // title bar shows the level and the triangles GL_PRIMITIVES_GENERATED counted (2 x level x level).
-// Differs from the book: the bump's x, y are scaled by bumpScale (the map's relief), not heightScale,
-// so the flat quad (heightScale 0) keeps its bumps; the two are equal on the displaced terrain.
+// Differs from the book: the bump's x, y scale by the map's relief, not heightScale, so flat keeps its bumps.
 // Differs from the book: the normal map stores z as (n.z+1)/2, so BumpNormal decodes it as 2b-1.
+// Differs from the book: fractal noise and a colour ramp of it stand in for the Yosemite depth map and photo.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>

@@ -4,6 +4,7 @@
 // points (yellow), emitted as line strips. What is drawn is the state of the GLSL program, not a CPU
 // emulation: along the silhouette the short normals stick out of the surface.
 // The mesh's own vertex normals can be drawn beside the computed ones: a wrong input normal stands out.
+// Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <vector>
 

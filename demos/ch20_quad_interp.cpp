@@ -6,8 +6,7 @@
 // carries all four corners (flat), and the pixel shader computes Hormann–Tarini generalized barycentric
 // weights of the pixel with respect to the projected quad (in double precision), divides them by each
 // corner's w for perspective correction, and interpolates bilinearly: no diagonal to be seen.
-// Differs from the book: BarycentricWeights gives an edge shrunk to a point (a polar quad) the limit
-// tan(0/2) = 0 where the book's formula would divide 0 by 0.
+// Differs from the book: BarycentricWeights gives a polar quad's point-edge the limit tan(0/2) = 0, not 0/0.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>

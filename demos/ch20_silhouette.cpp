@@ -6,6 +6,7 @@
 // a fixed number of pixels wide (through the viewport matrix), lengthened by half its width so
 // consecutive segments join, and pulled slightly toward the eye so the surface beside it cannot hide it.
 // The OBJ's vertices are split along uv seams; adjacency needs the surface, so the points are welded.
+// Differs from the book: wide lines are not in the core profile, so each silhouette edge is a quad.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <string>

@@ -4,6 +4,7 @@
 // in its own colour (red: the original, green, blue, cyan: the new ones) with its own face normal, so a
 // faceted, lit tetrahedron appears. A GL_PRIMITIVES_GENERATED query counts what the geometry shader
 // emitted, shown in the corner (and in Status()): 1 triangle in, 4 out.
+// Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>

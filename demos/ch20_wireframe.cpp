@@ -5,6 +5,7 @@
 // (noperspective, so the rasterizer interpolates it linearly in the screen). The pixel shader takes the
 // smallest of the three as the distance to the nearest edge and blends line and shade with smoothstep,
 // so lines are a fixed width in pixels and there is no z-fighting (no second pass, no depth offset).
+// Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <vector>

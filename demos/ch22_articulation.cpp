@@ -7,8 +7,7 @@
 // turned and carried round the joint (RotateTransform). Both work from the Frame {position, scale,
 // orientation} of every part stored at mouse-down, and need no matrix relating a part to its
 // parent. Dots mark the elbow (green), the wrist (blue) and the shade's tip (red).
-// Differs from the book: the Arcball's rotation (in view axes) is turned into world axes before it
-// is applied, so a part turns the way the mouse moves under this tilted view.
+// Differs from the book: the Arcball's view-axes rotation is turned into world axes under this tilted view.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>

@@ -290,5 +290,29 @@ PROBE_TEST("lights", LightsSilhouetteHasNoLitSpecks) {
     }
 }
 
+// The probe that isolates `centroid`: the sphere variant's outline is a fold all round, lit on the
+// light's side and dark (ambient only) on the other, on a dark background, under 4x multisampling.
+// A pixel the outline half covers is shaded once, at its centre; without centroid that centre lies
+// outside the triangle, the normal is extrapolated past the fold to face away from the eye, and the
+// two-sided test then lights it from the light behind it: bright specks along the dark outline.
+// Checked both ways: with `centroid` removed from the demo's shaders (temporarily) this test fails,
+// with <SPECKS_WITHOUT> specks; with it there are <SPECKS_WITH>.
+PROBE_TEST("lights", LightsSphereOutlineHasNoLitSpecks) {
+    Image image = Render("lights", "sphere", kSize, kSize, 1);
+    ASSERT_FALSE(image.Empty());
+    // a sphere, not the face: about as wide as tall, centred
+    int x0 = kSize, x1 = -1, y0 = kSize, y1 = -1;
+    for (int y = 0; y < kSize; y++)
+        for (int x = 0; x < kSize * 4 / 5; x++)
+            if (!IsBackground(Pixel(image, x, y)))
+                x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    ASSERT_GT(x1 - x0, 80) << "no sphere";
+    EXPECT_NEAR(float(y1 - y0) / float(x1 - x0), 1.f, .05f) << "not a sphere";
+    // its dark side (left, away from the light) is dark inside the outline
+    Rgb dark = Pixel(image, x0 + 6, (y0 + y1) / 2);
+    EXPECT_LT(Brightness(dark), 200) << "the side away from the light is lit";
+    EXPECT_LE(SilhouetteSpecks(image, kSize * 4 / 5), 2);
+}
+
 }  // namespace
 }  // namespace abinitio::test
