@@ -6,7 +6,6 @@
 // space, two-sided, in a skin colour. The Camera starts with a slight 3/4 turn so the relief reads.
 // The creases variant splits the upper-lip line and the nose sides (SplitCreases) before the
 // normals are computed, so they shade sharply.
-// Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <iterator>
 #include <string>
@@ -28,7 +27,7 @@ namespace {
 const char *vertexShader = R"(
     #version 410 core
     in vec3 point, normal;
-    centroid out vec3 vPoint, vNormal;
+    out vec3 vPoint, vNormal;
     uniform mat4 modelview, persp;
     void main() {
         vPoint = (modelview * vec4(point, 1)).xyz;
@@ -40,7 +39,7 @@ const char *vertexShader = R"(
 // Phong lighting per pixel with the reflected light vector R (sec 10.1), C = a Ca + d Cd + s Cs.
 const char *pixelShader = R"(
     #version 410 core
-    centroid in vec3 vPoint, vNormal;
+    in vec3 vPoint, vNormal;
     out vec4 pColor;
     uniform vec3 lightPos;                  // local light, eye space
     uniform vec3 color;                     // diffuse (skin) colour

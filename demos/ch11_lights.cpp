@@ -29,7 +29,6 @@
 #include "abinitio/Widgets.h"
 #include "kit/Face.h"
 #include "kit/LightsScene.h"
-#include "kit/Shapes.h"
 
 using namespace abinitio;
 using namespace abinitio::kit::lights_scene;  // the lights' places, StartCamera
@@ -95,6 +94,34 @@ const Light kColoredLights[] = {{kColoredLightPlaces[0], {1, 0, 0}},
 constexpr float kFaceScale = 1.3f;  // the face spans +/-1.3, clear of the lights
 constexpr int kArrowEvery = 2;      // every other vertex gets a normal arrow
 constexpr float kDiskSize = 12;     // pixels, as in the book's Disk(lightSource, 12, ...)
+
+// The sphere variant's sphere, clear of the lights as the face is: its pole points at the eye of the
+// start view, and its rings of 64 points are spaced so that one is exactly its outline from there (where
+// the normal is square to the eye: cos phi = r / d, d the eye's distance). So no visible triangle has a
+// corner turned from the eye, and a normal can face away from it only where it is evaluated outside its
+// triangle: on the outline, in the pixels it half covers, unless the lit varyings are centroid.
+void OutlinedSphere(std::vector<vec3> &points, std::vector<vec3> &normals, std::vector<int3> &triangles) {
+    const float radius = 1.2f;
+    const int slices = 64, inner = 24, outer = 12;  // rings from the pole to the outline, and beyond
+    vec4 centre = StartCamera().modelview * vec4(0, 0, 0, 1);
+    float outline = std::acos(radius / length(vec3(centre.x, centre.y, centre.z)));
+    points.clear(), normals.clear(), triangles.clear();
+    for (int i = 0; i <= inner + outer; i++) {
+        float phi = i <= inner ? outline * i / inner : outline + (Pi - outline) * (i - inner) / outer;
+        for (int j = 0; j <= slices; j++) {
+            float theta = 2 * Pi * j / slices;
+            vec3 n(std::sin(phi) * std::cos(theta), std::sin(phi) * std::sin(theta), std::cos(phi));
+            normals.push_back(n);
+            points.push_back(radius * n);
+        }
+    }
+    for (int i = 0; i < inner + outer; i++)
+        for (int j = 0; j < slices; j++) {
+            int a = i * (slices + 1) + j, b = a + slices + 1;  // b: the next ring, away from the eye
+            triangles.push_back(int3(a, b, b + 1));
+            triangles.push_back(int3(a, b + 1, a + 1));
+        }
+}
 
 class Lights : public Demo {
 public:
@@ -223,14 +250,9 @@ private:
         bool sphere = VariantIs("sphere");
         if (nTriangles && sphere == showsSphere) return true;
         std::vector<int3> triangles;
-        if (sphere) {
-            const float radius = 1.2f;  // clear of the lights, as the face is
-            kit::shapes::Geometry g = kit::shapes::Sphere(radius, 64, 32);
-            points = g.points;
-            triangles = g.triangles;
-            normals.clear();
-            for (vec3 p : points) normals.push_back(p / radius);
-        } else if (!kit::SmoothFace(points, normals, triangles, why, kFaceScale))
+        if (sphere)
+            OutlinedSphere(points, normals, triangles);
+        else if (!kit::SmoothFace(points, normals, triangles, why, kFaceScale))
             return false;
         // One buffer: the points, then the normals (sec 10.2's layout).
         size_t sizePts = points.size() * sizeof(vec3);

@@ -118,13 +118,16 @@ private:
         gpu.Color(lines ? wireColor : teapotColor, !lines);
         gpu.BeginCount();
         if (sub) {
-            // sec 19.5: the tessellation is driven by (s, t) alone, so the patch splits into sub-quads
-            float scale = 1.f / subQuads;
+            // sec 19.5: the tessellation is driven by (s, t) alone, so the patch splits into sub-quads;
+            // the book's calls: uvScale once, then uvOffset and one patch drawn per sub-quad
+            float uvScale = 1.f / subQuads;
+            SetUniform(gpu.program, "uvScale", uvScale);
+            SetUniform3v(gpu.program, "pts", 16, &patch.p[0][0].x);
             for (int i = 0; i < subQuads; i++)
                 for (int j = 0; j < subQuads; j++) {
-                    gpu.SubQuad(scale * vec2(float(i), float(j)), scale);
+                    SetUniform(gpu.program, "uvOffset", uvScale * vec2(float(i), float(j)));
                     gpu.Color((i + j) % 2 ? patchColor : patchColor2);
-                    gpu.Draw(patch);
+                    glDrawArrays(GL_PATCHES, 0, 4);
                 }
         } else
             for (const BezierPatch &b : patches) gpu.Draw(b);

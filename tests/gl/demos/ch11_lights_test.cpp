@@ -295,8 +295,10 @@ PROBE_TEST("lights", LightsSilhouetteHasNoLitSpecks) {
 // A pixel the outline half covers is shaded once, at its centre; without centroid that centre lies
 // outside the triangle, the normal is extrapolated past the fold to face away from the eye, and the
 // two-sided test then lights it from the light behind it: bright specks along the dark outline.
-// Checked both ways: with `centroid` removed from the demo's shaders (temporarily) this test fails,
-// with <SPECKS_WITHOUT> specks; with it there are <SPECKS_WITH>.
+// The sphere's rings put one exactly on its outline, so no visible triangle has a corner turned from the
+// eye: inside the triangles the normal never faces away, and only a normal evaluated outside can.
+// Checked both ways (llvmpipe, 400x400, 4x): with `centroid` removed from the demo's two shaders
+// (temporarily) this test fails with 85 specks along the dark outline; with it there are 0.
 PROBE_TEST("lights", LightsSphereOutlineHasNoLitSpecks) {
     Image image = Render("lights", "sphere", kSize, kSize, 1);
     ASSERT_FALSE(image.Empty());
