@@ -17,6 +17,7 @@
 // whistle's seams shut).
 // Differs from the book: Spot the cow, its height map derived from its texture, stands in for the whistle.
 // Differs from the book: back faces' normals are reversed by the evaluation shader: one pass, not two.
+// Differs from the book: facing is the normal against the direction to a corner, not cross(...).z < 0.
 // Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <algorithm>

@@ -4,6 +4,8 @@
 // (uvOffset, uvScale) of the patch, with its resolution either fixed (glPatchParameterfv) or set per
 // patch in a tessellation control shader from the screen-space length of the patch's boundary.
 // Triangles drawn are counted with a GL_PRIMITIVES_GENERATED query.
+// tess-patch, the first of them, makes sec. 19.3's calls itself, and bezier-lod sec. 19.5's sub-quad
+// calls, as the book shows them (issue 7: the first demo of a technique keeps the book's calls).
 #pragma once
 #include <algorithm>
 #include <string>
