@@ -2,7 +2,7 @@
 // The shader version: a vertex buffer of four corners, a vertex shader that passes them on and
 // a pixel shader that colours every pixel green. The book's calls are all here: LinkProgramViaCode,
 // glGenBuffers/glBindBuffer/glBufferData, VertexAttribPointer and glDrawArrays, in Init and Display.
-// Differs from the book: no GL_QUADS in the core profile, so a GL_TRIANGLE_FAN; and a vertex array is bound.
+// Differs from the book: no GL_QUADS in the core profile, so a GL_TRIANGLE_FAN; a vertex array is bound too.
 // Keys and variants: see the registration below.
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"

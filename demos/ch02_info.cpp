@@ -2,6 +2,7 @@
 // Shows what the OpenGL driver offers: vendor, renderer, GL and GLSL versions, profile and the
 // limits later chapters depend on (texture size, samples, tessellation level, geometry vertices).
 // `abinitio info` prints the same text.
+// Differs from the book: VersionGL prints to the console; here the same facts are drawn in the window.
 // Keys and variants: see the registration below.
 #include <algorithm>
 

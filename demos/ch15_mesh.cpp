@@ -5,7 +5,7 @@
 // through the normal matrix. The corner shows the Euler characteristic V-E+F and the genus computed
 // from the mesh (sec 15.4): 2 and 0 for this closed, sphere-like surface. STL files (the stl variants,
 // read by ReadSTL, sec 15.1) have one normal per facet and no uvs, so they are shown faceted.
-// Differs from the book: the Mesh class buffers and draws; its lit varyings are `centroid` (outline pixels).
+// Differs from the book: Mesh's shader has `centroid` lit varyings: an outline pixel is shaded from inside.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <string>

@@ -7,7 +7,8 @@
 // The lit object is the smooth face of exercise 10.2 (a skin-coloured face, taller than wide, not a
 // sphere), and with multisampling no pixel on the face's silhouette is lit brighter than both the face
 // inside it and the background outside it (the lit varyings are centroid, so a pixel half off a
-// triangle is not shaded from outside it).
+// triangle is not shaded from outside it); the sphere variant's outline, a fold all round, is the probe
+// that fails without centroid.
 #include <algorithm>
 #include <cmath>
 #include <string>
