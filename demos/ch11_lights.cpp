@@ -9,7 +9,10 @@
 // ArrowV (sec 11.3) draws 3-D, depth-tested lines with a 2-D-looking head at the face's vertices; the
 // Magnifier (sec 11.4) starts on the face's lit cheek edge and enlarges its window as squares in the
 // lower left. The lit varyings are `centroid`: with multisampling a pixel half off a triangle would
-// otherwise evaluate its normal outside it, and along a silhouette the two-sided test lights such pixels.
+// otherwise evaluate its normal outside it, and along a silhouette the two-sided test lights such pixels;
+// the sphere variant, whose whole outline is such a fold, is the probe of it.
+// Differs from the book: the bonus's diffuse term is tinted by each light's colour, to show where each falls.
+// Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <cmath>
@@ -92,30 +95,48 @@ constexpr float kFaceScale = 1.3f;  // the face spans +/-1.3, clear of the light
 constexpr int kArrowEvery = 2;      // every other vertex gets a normal arrow
 constexpr float kDiskSize = 12;     // pixels, as in the book's Disk(lightSource, 12, ...)
 
+// The sphere variant's sphere, clear of the lights as the face is: its pole points at the eye of the
+// start view, and its rings of 64 points are spaced so that one is exactly its outline from there (where
+// the normal is square to the eye: cos phi = r / d, d the eye's distance). So no visible triangle has a
+// corner turned from the eye, and a normal can face away from it only where it is evaluated outside its
+// triangle: on the outline, in the pixels it half covers, unless the lit varyings are centroid.
+void OutlinedSphere(std::vector<vec3> &points, std::vector<vec3> &normals, std::vector<int3> &triangles) {
+    const float radius = 1.2f;
+    const int slices = 64, inner = 24, outer = 12;  // rings from the pole to the outline, and beyond
+    vec4 centre = StartCamera().modelview * vec4(0, 0, 0, 1);
+    float outline = std::acos(radius / length(vec3(centre.x, centre.y, centre.z)));
+    points.clear(), normals.clear(), triangles.clear();
+    for (int i = 0; i <= inner + outer; i++) {
+        float phi = i <= inner ? outline * i / inner : outline + (Pi - outline) * (i - inner) / outer;
+        for (int j = 0; j <= slices; j++) {
+            float theta = 2 * Pi * j / slices;
+            vec3 n(std::sin(phi) * std::cos(theta), std::sin(phi) * std::sin(theta), std::cos(phi));
+            normals.push_back(n);
+            points.push_back(radius * n);
+        }
+    }
+    for (int i = 0; i < inner + outer; i++)
+        for (int j = 0; j < slices; j++) {
+            int a = i * (slices + 1) + j, b = a + slices + 1;  // b: the next ring, away from the eye
+            triangles.push_back(int3(a, b, b + 1));
+            triangles.push_back(int3(a, b + 1, a + 1));
+        }
+}
+
 class Lights : public Demo {
 public:
     bool Init() override {
         program.Reset(LinkProgramViaCode(&vertexShader, &pixelShader));
         if (!program) return Fail("cannot build the shader program");
-        std::vector<int3> triangles;
         std::string why;
-        if (!kit::SmoothFace(points, normals, triangles, why, kFaceScale)) return Fail(why);
-        // One buffer: the points, then the normals (sec 10.2's layout).
-        size_t sizePts = points.size() * sizeof(vec3);
-        vao.Create();
-        vertices.Create(GL_ARRAY_BUFFER, nullptr, 2 * sizePts);
-        glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(sizePts), points.data());
-        glBufferSubData(GL_ARRAY_BUFFER, GLintptr(sizePts), GLsizeiptr(sizePts), normals.data());
-        elements.Create(GL_ELEMENT_ARRAY_BUFFER, triangles.data(), triangles.size() * sizeof(int3));
-        VertexAttribPointer(program, "point", 3, 0, size_t(0));
-        VertexAttribPointer(program, "normal", 3, 0, sizePts);
-        glBindVertexArray(0);
-        nTriangles = triangles.size();
+        if (!BuildSurface(why)) return Fail(why);
         VariantChanged();
         return true;
     }
     // Each variant starts from its own lights, an unmoved view and no selection.
     void VariantChanged() override {
+        std::string why;
+        if (!BuildSurface(why)) status = why;
         lights.clear();
         if (VariantIs("colored"))
             lights.assign(std::begin(kColoredLights), std::end(kColoredLights));
@@ -213,6 +234,7 @@ private:
     Buffer vertices, elements;
     std::vector<vec3> points, normals;  // the face's vertices and their unit normals
     size_t nTriangles = 0;
+    bool showsSphere = false;  // which surface is buffered
     std::vector<Light> lights;
     Mover mover;             // repositions the picked light
     void *picked = nullptr;  // &light.p, &camera, &magnifier or nullptr (as the book's `picked`)
@@ -222,6 +244,30 @@ private:
     // outside a 30-degree view); the face spans most of the window's height.
     Camera camera = StartCamera();
 
+    // Buffers the variant's surface unless it is the one buffered: the face of 10.2, or (sphere) a
+    // smooth sphere, whose whole outline is a fold where the surface turns away from the eye.
+    bool BuildSurface(std::string &why) {
+        bool sphere = VariantIs("sphere");
+        if (nTriangles && sphere == showsSphere) return true;
+        std::vector<int3> triangles;
+        if (sphere)
+            OutlinedSphere(points, normals, triangles);
+        else if (!kit::SmoothFace(points, normals, triangles, why, kFaceScale))
+            return false;
+        // One buffer: the points, then the normals (sec 10.2's layout).
+        size_t sizePts = points.size() * sizeof(vec3);
+        vao.Create();
+        vertices.Create(GL_ARRAY_BUFFER, nullptr, 2 * sizePts);
+        glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(sizePts), points.data());
+        glBufferSubData(GL_ARRAY_BUFFER, GLintptr(sizePts), GLsizeiptr(sizePts), normals.data());
+        elements.Create(GL_ELEMENT_ARRAY_BUFFER, triangles.data(), triangles.size() * sizeof(int3));
+        VertexAttribPointer(program, "point", 3, 0, size_t(0));
+        VertexAttribPointer(program, "normal", 3, 0, sizePts);
+        glBindVertexArray(0);
+        nTriangles = triangles.size();
+        showsSphere = sphere;
+        return true;
+    }
     // Sec 11.3: a normal arrow (ArrowV) at every kArrowEvery-th vertex, depth-tested so arrows
     // behind the face are hidden.
     void DrawNormals() {
@@ -245,6 +291,8 @@ ABINITIO_DEMO(
      .variants = {
          {"colored", "bonus \"Multiple Lights\": red, green and blue lights, each draggable, summed"},
          {"normals", "sec 11.3: surface normals drawn as arrows (ArrowV) at the vertices"},
-         {"magnifier", "sec 11.4: the Magnifier shows enlarged pixels; drag its yellow source outline"}}});
+         {"magnifier", "sec 11.4: the Magnifier shows enlarged pixels; drag its yellow source outline"},
+         {"sphere",
+          "a smooth sphere in place of the face: its dark outline shows no lit specks (centroid)"}}});
 
 }  // namespace

@@ -8,6 +8,7 @@
 // the count (a GL_PRIMITIVES_GENERATED query) and the levels' range.
 // Sub-quads (sec 19.5) are drawn with uvOffset and uvScale, each at level 32 and tinted in a
 // checkerboard, to go beyond one patch's GL_MAX_TESS_GEN_LEVEL.
+// Differs from the book: lit varyings are `centroid`, so an outline pixel is shaded from inside its triangle.
 // Keys and variants: see the registration below.
 #include <algorithm>
 #include <cstdio>
@@ -117,13 +118,16 @@ private:
         gpu.Color(lines ? wireColor : teapotColor, !lines);
         gpu.BeginCount();
         if (sub) {
-            // sec 19.5: the tessellation is driven by (s, t) alone, so the patch splits into sub-quads
-            float scale = 1.f / subQuads;
+            // sec 19.5: the tessellation is driven by (s, t) alone, so the patch splits into sub-quads;
+            // the book's calls: uvScale once, then uvOffset and one patch drawn per sub-quad
+            float uvScale = 1.f / subQuads;
+            SetUniform(gpu.program, "uvScale", uvScale);
+            SetUniform3v(gpu.program, "pts", 16, &patch.p[0][0].x);
             for (int i = 0; i < subQuads; i++)
                 for (int j = 0; j < subQuads; j++) {
-                    gpu.SubQuad(scale * vec2(float(i), float(j)), scale);
+                    SetUniform(gpu.program, "uvOffset", uvScale * vec2(float(i), float(j)));
                     gpu.Color((i + j) % 2 ? patchColor : patchColor2);
-                    gpu.Draw(patch);
+                    glDrawArrays(GL_PATCHES, 0, 4);
                 }
         } else
             for (const BezierPatch &b : patches) gpu.Draw(b);
