@@ -49,7 +49,7 @@ testing::AssertionResult CleanCoreContext() {
 
 Image DrawFullWindow(GLuint program, int width, int height) {
     std::string error;
-    OffscreenTarget target;
+    RenderTarget target;
     if (!target.Create(width, height, 0, &error)) {
         ADD_FAILURE() << error;
         return Image();

@@ -19,7 +19,7 @@ void Paste(const Image &picture, Image &sheet, int x, int y) {
 // A strip of width x kSheetLabelHeight pixels with text in white on dark grey, drawn with DebugText
 // (no font file) in the core-profile headless context, which must be current.
 Image Label(DebugText &writer, const std::string &text, int width, std::string *error) {
-    OffscreenTarget strip;
+    RenderTarget strip;
     if (!strip.Create(width, kSheetLabelHeight, 0, error)) return Image();
     glBindFramebuffer(GL_FRAMEBUFFER, strip.DrawFramebuffer());
     glViewport(0, 0, width, kSheetLabelHeight);

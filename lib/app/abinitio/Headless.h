@@ -17,9 +17,6 @@ bool MakeHeadlessContextCurrent(Profile profile, std::string *error);
 // Destroys the headless contexts (optional; they also go at exit).
 void ReleaseHeadlessContexts();
 
-// The old name of RenderTarget, which tests written before it still use.
-using OffscreenTarget = RenderTarget;
-
 // What to render: a demo, its variant, the framebuffer size, the time and the events before it.
 struct RenderRequest {
     std::string id, variant;

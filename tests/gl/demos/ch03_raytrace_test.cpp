@@ -276,7 +276,7 @@ TEST(Probe, RayTraceDemoReloadsItsShaderFile) {
     WriteFile(path, good, 0);
     ScopedEnv env("ABINITIO_SHADER_DIR", dir.path);
     QuietShaderErrors quiet;
-    OffscreenTarget target;
+    RenderTarget target;
     ASSERT_TRUE(target.Create(64, 64, 0, &error)) << error;
     SetDefaultFramebuffer(target.DrawFramebuffer());
     {

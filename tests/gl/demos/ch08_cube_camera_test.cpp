@@ -95,7 +95,7 @@ Image RenderAfterResize(const std::string &id, int w0, int h0, int w, int h) {
     ResetGLErrorCount();
     Image image;
     {
-        OffscreenTarget small, target;
+        RenderTarget small, target;
         EXPECT_TRUE(small.Create(w0, h0, 4, &error)) << error;
         SetDefaultFramebuffer(small.DrawFramebuffer());
         DemoRunner runner;

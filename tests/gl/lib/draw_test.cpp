@@ -44,7 +44,7 @@ protected:
         glBindFramebuffer(GL_FRAMEBUFFER, target.DrawFramebuffer());
         return image;
     }
-    OffscreenTarget target;
+    RenderTarget target;
     int width = 0, height = 0;
 };
 
@@ -413,7 +413,7 @@ TEST(DrawContexts, EachContextHasItsOwnDrawer) {
     if (!ProfileAvailable(Profile::Compatibility, &why)) GTEST_SKIP() << why;
     auto drawDisk = [](const char *name) {
         std::string error;
-        OffscreenTarget target;
+        RenderTarget target;
         EXPECT_TRUE(target.Create(40, 40, 0, &error)) << error;
         glBindFramebuffer(GL_FRAMEBUFFER, target.DrawFramebuffer());
         glViewport(0, 0, 40, 40);

@@ -26,7 +26,7 @@ namespace {
 class MeshTest : public testing::Test {
 protected:
     static constexpr int W = 200, H = 200;
-    OffscreenTarget target;
+    RenderTarget target;
     void SetUp() override {
         std::string error;
         ASSERT_TRUE(CleanCoreContext());

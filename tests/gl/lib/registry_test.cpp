@@ -260,7 +260,7 @@ namespace {
 TEST(Runner, ZeroSizeResizeIsIgnored) {
     std::string error;
     ASSERT_TRUE(MakeHeadlessContextCurrent(Profile::Core, &error)) << error;
-    OffscreenTarget target;
+    RenderTarget target;
     ASSERT_TRUE(target.Create(64, 48, 0, &error)) << error;
     SetDefaultFramebuffer(target.DrawFramebuffer());
     ResetGLErrorCount();

@@ -36,7 +36,7 @@ Ink FindInk(const Image &image, int threshold = 40) {
 class TextTest : public testing::Test {
 protected:
     static constexpr int width = 480, height = 160;
-    OffscreenTarget target;
+    RenderTarget target;
 
     void SetUp() override {
         std::string error;
@@ -266,7 +266,7 @@ TEST(Text, EachContextHasItsOwnFonts) {
         ASSERT_TRUE(MakeHeadlessContextCurrent(profile, &error)) << error;
         EnableDebugOutput();
         ResetGLErrorCount();
-        OffscreenTarget target;
+        RenderTarget target;
         ASSERT_TRUE(target.Create(120, 40, 0, &error)) << error;
         glBindFramebuffer(GL_FRAMEBUFFER, target.DrawFramebuffer());
         glViewport(0, 0, 120, 40);

@@ -36,7 +36,7 @@ protected:
             void main() { pColor = texture(image, vuv); })";
         Program program(LinkProgramViaCode(&vertex, &pixel));
         EXPECT_TRUE(program);
-        OffscreenTarget target;
+        RenderTarget target;
         std::string error;
         EXPECT_TRUE(target.Create(width, height, 0, &error)) << error;
         glBindFramebuffer(GL_FRAMEBUFFER, target.DrawFramebuffer());
