@@ -14,8 +14,10 @@
 #include "abinitio/Embedded.h"
 #include "abinitio/GLObjects.h"
 #include "abinitio/ShaderFile.h"
+#include "kit/RaytraceScene.h"
 
 using namespace abinitio;
+using namespace abinitio::kit::raytrace_scene;  // the eye, light, walls, spheres and their motion
 
 namespace {
 
@@ -27,16 +29,6 @@ const char *quadVertexShader = R"(
         gl_Position = vec4(pts[gl_VertexID], 0, 1);
     }
 )";
-
-// One light, six walls (a cube of side 6; each plane's normal faces into the room), three spheres.
-const vec3 light(0.9f, 2.5f, -0.4f);
-const vec4 planes[6] = {vec4(1, 0, 0, 3),  vec4(-1, 0, 0, 3), vec4(0, 1, 0, 3),
-                        vec4(0, -1, 0, 3), vec4(0, 0, -1, 3), vec4(0, 0, 1, 3)};
-// The middle sphere (the mirror) stands on the axis through the centre of mass, so the outer two
-// circle it; they are far enough from that axis to clear it at any height, which lets it bounce.
-const vec4 spheres[3] = {vec4(-1.6f, -1.3f, 0.9f, 0.55f), vec4(0, -1.0f, 0.8f, 0.95f),
-                         vec4(1.6f, -1.6f, 0.7f, 0.45f)};
-const float floorY = -3, bounceHeight = 2.3f, bouncePeriod = 1.3f;  // seconds from floor to floor
 
 class RayTrace : public Demo {
 public:
@@ -57,40 +49,23 @@ public:
         glClearColor(0, 0, 0, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glUseProgram(program);
-        // Window size, walls, light; viewPoint and viewDirection keep the shader's defaults.
+        // Window size, eye, walls, light.
         SetUniform(program, "windowWidth", float(Width()));
         SetUniform(program, "windowHeight", float(Height()));
-        SetUniform4v(program, "planes", 6, &planes[0].x);
-        SetUniform(program, "light", light);
+        SetUniform(program, "viewPoint", kViewPoint);
+        SetUniform(program, "viewDirection", kViewDirection);
+        SetUniform(program, "fieldOfView", kFieldOfView);
+        SetUniform4v(program, "planes", 6, &kPlanes[0].x);
+        SetUniform(program, "light", kLight);
         SetUniform(program, "mode", VariantIs("mirrors") ? 1 : VariantIs("glass") ? 2 : 0);
         vec4 moved[3];
-        MoveSpheres(time, moved);
+        MoveSpheres(time, VariantIs("bounce"), moved);
         SetUniform4v(program, "spheres", 3, &moved[0].x);
         vao.Bind();
         glDrawArrays(GL_TRIANGLE_FAN, 0, 4);  // shade every pixel
     }
 
 private:
-    // Revolves the spheres about their centre of mass (about y) at 60 degrees per second, or, in the
-    // bounce variant, drops the middle one onto the floor repeatedly instead.
-    void MoveSpheres(double time, vec4 moved[3]) const {
-        vec4 ave = (spheres[0] + spheres[1] + spheres[2]) / 3;
-        vec3 com(ave.x, ave.y, ave.z);
-        float a = float(-60 * time * 3.14159265358979 / 180), c = std::cos(a), s = std::sin(a);
-        for (int i = 0; i < 3; i++) {
-            // move the origin to the centre of mass, rotate, move back
-            vec3 q = vec3(spheres[i].x, spheres[i].y, spheres[i].z) - com;
-            vec3 xq = vec3(q.x * c - q.z * s, q.y, q.x * s + q.z * c) + com;
-            moved[i] = vec4(xq.x, xq.y, xq.z, spheres[i].w);
-        }
-        if (VariantIs("bounce")) {
-            // A parabola in each period, as under gravity: it leaves the floor, rises, falls back.
-            double u = std::fmod(time, bouncePeriod) / bouncePeriod;
-            float r = spheres[1].w;
-            moved[1] =
-                vec4(spheres[1].x, floorY + r + bounceHeight * float(4 * u * (1 - u)), spheres[1].z, r);
-        }
-    }
     ReloadableProgram shader;
     VertexArray vao;
 };

@@ -6,6 +6,7 @@
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
 #include "kit/Letter.h"
+#include "kit/LetterScenes.h"
 
 using namespace abinitio;
 using namespace abinitio::kit;
@@ -48,7 +49,7 @@ public:
     bool Init() override {
         program.Reset(LinkProgramViaCode(&vertexShader, &pixelShader));
         if (!program) return Fail("cannot build the shader program");
-        std::vector<vec2> points = letter::UnitPoints(.9f);  // a margin inside the +/-1 window
+        std::vector<vec2> points = letter::UnitPoints(letter_scenes::kLetterUnitSize);
         size_t sPoints = points.size() * sizeof(vec2), sColors = sizeof(letter::colors);
         // Adjacent arrays: colours start where the points end.
         contiguousVao.Create();

@@ -9,6 +9,7 @@
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
 #include "kit/Letter.h"
+#include "kit/LetterScenes.h"
 
 using namespace abinitio;
 using namespace abinitio::kit;
@@ -44,8 +45,6 @@ const char *pixelShader = R"(
 )";
 
 const float defaultDegPerSec = 30;
-// Letter size: its farthest corner (from the centre) stays inside the window as it turns.
-const float letterScale = .7f;
 
 class RotateLetter : public Demo {
 public:
@@ -53,7 +52,7 @@ public:
     bool Init() override {
         program.Reset(LinkProgramViaCode(&vertexShader, &pixelShader));
         if (!program) return Fail("cannot build the shader program");
-        std::vector<vec2> points = letter::UnitPoints(letterScale);
+        std::vector<vec2> points = letter::UnitPoints(letter_scenes::kRotateLetterUnitSize);
         size_t sPoints = points.size() * sizeof(vec2), sColors = sizeof(letter::colors);
         vao.Create();
         vertices.Create(GL_ARRAY_BUFFER, nullptr, sPoints + sColors);

@@ -12,6 +12,7 @@
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
 #include "kit/Letter.h"
+#include "kit/LetterScenes.h"
 
 using namespace abinitio;
 using namespace abinitio::kit;
@@ -48,7 +49,7 @@ public:
     bool Init() override {
         program.Reset(LinkProgramViaCode(&vertexShader, &pixelShader));
         if (!program) return Fail("cannot build the shader program");
-        std::vector<vec2> points = letter::UnitPoints(.7f);
+        std::vector<vec2> points = letter::UnitPoints(letter_scenes::kRotateLetter3DUnitSize);
         size_t sPoints = points.size() * sizeof(vec2), sColors = sizeof(letter::colors);
         vao.Create();
         vertices.Create(GL_ARRAY_BUFFER, nullptr, sPoints + sColors);

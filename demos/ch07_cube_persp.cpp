@@ -16,9 +16,11 @@
 #include "abinitio/Draw.h"
 #include "abinitio/GLObjects.h"
 #include "kit/Cube.h"
+#include "kit/CubePerspScene.h"
 
 using namespace abinitio;
 using namespace abinitio::kit;
+using namespace abinitio::kit::cube_persp_scene;  // the starting view and drag rate
 
 namespace {
 
@@ -135,12 +137,12 @@ private:
     Program program;
     VertexArray vao;
     Buffer vertexBuffer, indexBuffer;
-    float fieldOfView = 30, cubeSize = .05f, cubeStretch = cubeSize;
-    float lineWidth = 5;                               // pixels, the book's glLineWidth(5)
-    float nearDist = .001f, farDist = 500;             // distances along the -z axis
-    vec2 mouseDown, rotOld{-30, 15}, rotNew = rotOld;  // .x about the Y axis, .y about X, in degrees
-    vec3 tranOld{0, 0, -1}, tranNew = tranOld;         // away from the eye, clear of the near plane
-    float rotSpeed = .3f, tranSpeed = .001f;           // degrees and world units per pixel dragged
+    float fieldOfView = kFieldOfView, cubeSize = kCubeSize, cubeStretch = cubeSize;
+    float lineWidth = 5;                                       // pixels, the book's glLineWidth(5)
+    float nearDist = .001f, farDist = 500;                     // distances along the -z axis
+    vec2 mouseDown, rotOld = kStartRotation, rotNew = rotOld;  // .x about the Y axis, .y about X, in degrees
+    vec3 tranOld = kStartTranslation, tranNew = tranOld;
+    float rotSpeed = kRotSpeed, tranSpeed = .001f;  // degrees and world units per pixel dragged
     bool dragging = false;
 };
 

@@ -15,6 +15,7 @@
 
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
+#include "kit/ExtrudedLetterScene.h"
 #include "kit/Letter.h"
 
 using namespace abinitio;
@@ -159,10 +160,10 @@ private:
     VertexArray vao;
     Buffer vertexBuffer, indexBuffer;
     int nTriangles = 0;
-    float depth = .3f;                                 // half the slab's thickness; the letter is 2 tall
-    vec2 mouseDown, rotOld{-35, 20}, rotNew = rotOld;  // .x about the Y axis, .y about X, in degrees
-    vec3 tranOld{0, 0, -6}, tranNew = tranOld;
-    float rotSpeed = .3f, tranSpeed = .005f;  // degrees and world units per pixel dragged
+    float depth = .3f;  // half the slab's thickness; the letter is 2 tall
+    vec2 mouseDown, rotOld = extruded_letter_scene::kStartRotation, rotNew = rotOld;  // degrees
+    vec3 tranOld = extruded_letter_scene::kStartTranslation, tranNew = tranOld;
+    float rotSpeed = extruded_letter_scene::kRotSpeed, tranSpeed = .005f;  // per pixel dragged
     bool dragging = false;
 };
 

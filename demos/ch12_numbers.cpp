@@ -20,6 +20,7 @@
 #include "abinitio/MeshBasics.h"
 #include "abinitio/Text.h"
 #include "kit/Cube.h"
+#include "kit/NumbersScene.h"
 
 using namespace abinitio;
 using namespace abinitio::kit;
@@ -53,7 +54,7 @@ private:
     std::vector<vec3> points;
     std::set<std::pair<int, int>> edges;  // each triangle edge once, lower index first
     std::string why;
-    Camera camera{1, 1, vec3(0, 0, 0), vec3(0, 0, -4), 30};
+    Camera camera = kit::numbers_scene::FaceCamera();
 
     // The variant's points and the edges of its triangles (the half face sized to +/-1, or the cube's
     // faces); false with why if face.txt is missing or malformed.
@@ -65,7 +66,7 @@ private:
             points.assign(std::begin(cube::points), std::end(cube::points));
             for (int f = 0; f < cube::nFaces; f++)
                 for (int k = 0; k < 4; k++) AddEdge(cube::faces[f][k], cube::faces[f][(k + 1) % 4]);
-            camera = Camera(camera.Width(), camera.Height(), vec3(20, -30, 0), vec3(0, 0, -8), 30);
+            camera = kit::numbers_scene::CubeCamera(camera.Width(), camera.Height());
             return true;
         }
         const char *text = EmbeddedText("face.txt");
@@ -80,7 +81,7 @@ private:
         }
         SetUnitSize(points);
         for (int3 t : triangles) AddEdge(t.i1, t.i2), AddEdge(t.i2, t.i3), AddEdge(t.i3, t.i1);
-        camera = Camera(camera.Width(), camera.Height(), vec3(0, 0, 0), vec3(0, 0, -4), 30);
+        camera = kit::numbers_scene::FaceCamera(camera.Width(), camera.Height());
         return true;
     }
     void AddEdge(int a, int b) { edges.insert(a < b ? std::make_pair(a, b) : std::make_pair(b, a)); }

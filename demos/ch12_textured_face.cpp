@@ -22,6 +22,7 @@
 #include "abinitio/GLObjects.h"
 #include "abinitio/MeshBasics.h"
 #include "abinitio/Texture.h"
+#include "kit/SmoothFaceScene.h"
 
 using namespace abinitio;
 
@@ -164,8 +165,8 @@ private:
     // The texture transforms (sec. 12.5): the photo's starts aligned, the UV test image's as the identity.
     TextureTransform photoAligned, photoTransform, uvTestTransform;
     bool showUvTest = false, lit = true, back = false;
-    // As smooth-face: 5 units away, turned 20 degrees about y.
-    Camera camera{1, 1, vec3(0, 20, 0), vec3(0, 0, -5), 30};
+    // As smooth-face (kit/SmoothFaceScene.h): 5 units away, turned 20 degrees about y.
+    Camera camera = kit::smooth_face_scene::StartCamera();
 
     // The transform of the image shown, which the keys change.
     TextureTransform &Current() { return showUvTest ? uvTestTransform : photoTransform; }

@@ -22,6 +22,7 @@
 #include "abinitio/GLObjects.h"
 #include "abinitio/PixelArrays.h"
 #include "abinitio/Texture.h"
+#include "kit/TexturedTriangleScene.h"
 
 using namespace abinitio;
 
@@ -74,11 +75,9 @@ const char *pixelShader = R"(
     }
 )";
 
-// The book's triangle and its uvs, and the variants' changes (figures 12-2 and 12-3).
-const vec3 bookPoints[] = {{-.4f, -.5f, 0}, {-.1f, .8f, 0}, {.6f, -.5f, 0}};
-const vec3 movedPoints[] = {{-.4f, -.5f, 0}, {.5f, .8f, 0}, {.6f, -.5f, 0}};
-const vec2 bookUvs[] = {{0, 0}, {0, 1}, {1, 1}};
-const vec2 changedUvs[] = {{0, 1}, {1, 1}, {1, 0}};
+// The book's triangle and its uvs, and the variants' changes (figures 12-2 and 12-3): in
+// kit/TexturedTriangleScene.h, with the first view.
+using namespace abinitio::kit::textured_triangle_scene;
 // The bump variant's maps (a paired depth and colour map), depth incline and light from the upper left.
 const char *depthFile = "textures/earth/srtm_ramp2.world.5400x2700.jpg",
            *earthFile = "textures/earth/land_shallow_topo_2048.jpg";
@@ -116,9 +115,9 @@ public:
     void VariantChanged() override {
         std::string why;
         if (VariantIs("bump") && !earth && !ReadBumpMaps(why)) status = why;
-        const vec3 *points = VariantIs("changed-shape") ? movedPoints : bookPoints;
-        const vec2 *uvs = VariantIs("changed-uvs") ? changedUvs : bookUvs;
-        size_t sizePts = sizeof(bookPoints), sizeUvs = sizeof(bookUvs);
+        const vec3 *points = VariantIs("changed-shape") ? kMovedPoints : kBookPoints;
+        const vec2 *uvs = VariantIs("changed-uvs") ? kChangedUvs : kBookUvs;
+        size_t sizePts = sizeof(kBookPoints), sizeUvs = sizeof(kBookUvs);
         vao.Create();
         vertices.Create(GL_ARRAY_BUFFER, nullptr, sizePts + sizeUvs);
         glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(sizePts), points);
@@ -188,7 +187,7 @@ private:
         return true;
     }
     // Head on, the triangle (x -.4..6, y -.5..8) centred in the view.
-    Camera camera{1, 1, vec3(0, 0, 0), vec3(-.1f, -.15f, -3), 30};
+    Camera camera = StartCamera();
 };
 
 ABINITIO_DEMO(TexturedTriangle,

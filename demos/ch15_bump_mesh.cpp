@@ -25,7 +25,9 @@
 #include "abinitio/PixelArrays.h"
 #include "abinitio/Texture.h"
 #include "abinitio/Widgets.h"
+#include "kit/BumpMeshScene.h"
 #include "kit/DepthFromTexture.h"
+#include "kit/MeshScene.h"
 
 using namespace abinitio;
 
@@ -89,7 +91,7 @@ const char *pixelShader = R"(
 )";
 
 const char *meshFile = "meshes/spot/spot_triangulated.obj", *textureFile = "meshes/spot/spot_texture.png";
-const vec3 kLightEye(-.6f, .6f, -3);  // the light's first place, eye space: upper left, 2 units in front
+using kit::bump_mesh_scene::kLightEye;  // the light's first place, eye space
 constexpr float kDiskSize = 12, kDefaultIncline = .1f;
 constexpr int textureUnit = 0, normalUnit = 1;
 
@@ -124,7 +126,8 @@ public:
     void Resize(int width, int height) override { camera.Resize(width, height); }
     // Binds the texture and bump maps to their units (sec. 15.6 "Changes to Display") and draws.
     void Display(double) override {
-        glClearColor(.18f, .2f, .24f, 1);
+        glClearColor(kit::mesh_scene::kBackground.x, kit::mesh_scene::kBackground.y,
+                     kit::mesh_scene::kBackground.z, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glEnable(GL_DEPTH_TEST);
         glUseProgram(program);
@@ -198,7 +201,7 @@ private:
     Mover mover;
     void *picked = nullptr;  // &light, &camera or nullptr
     // Three-quarter front view of the cow, as the mesh demo's.
-    Camera camera{1, 1, vec3(15, 145, 0), vec3(0, 0, -5), 30};
+    Camera camera = kit::mesh_scene::StartCamera();
 
     // The bump map from the depth map at depth incline d (sec. 15.6: GetNormals, LoadTexture, delete[]).
     void SetIncline(float d) {

@@ -15,6 +15,7 @@
 #include "abinitio/Mesh.h"
 #include "abinitio/Text.h"
 #include "abinitio/Texture.h"
+#include "kit/MeshScene.h"
 
 using namespace abinitio;
 
@@ -23,7 +24,7 @@ namespace {
 const char *meshFile = "meshes/spot/spot_triangulated.obj";
 const char *asciiStlFile = "meshes/stl/Spider_ascii.stl", *binaryStlFile = "meshes/stl/Spider_binary.stl";
 const char *textureFile = "meshes/spot/spot_texture.png";
-const vec3 background(.18f, .2f, .24f);
+using kit::mesh_scene::kBackground;
 const vec3 plainColor(.5f, .68f, .95f);  // a cool blue, far from every colour of the texture
 
 class MeshViewer : public Demo {
@@ -46,7 +47,7 @@ public:
     }
     void Resize(int width, int height) override { camera.Resize(width, height); }
     void Display(double) override {
-        glClearColor(background.x, background.y, background.z, 1);
+        glClearColor(kBackground.x, kBackground.y, kBackground.z, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glEnable(GL_DEPTH_TEST);
         mesh.Display(camera);
@@ -76,7 +77,7 @@ private:
     Mesh mesh;
     int euler = 0, genus = 0;
     // Three-quarter front view of the cow, 5 units away.
-    Camera camera{1, 1, vec3(15, 145, 0), vec3(0, 0, -5), 30};
+    Camera camera = kit::mesh_scene::StartCamera();
 
     // Reads the variant's file (the cow, or the spider of an stl variant) unless it is the one shown;
     // the topology is computed once per file, as it never changes.

@@ -28,6 +28,7 @@
 #include "abinitio/SceneFile.h"
 #include "abinitio/Text.h"
 #include "abinitio/Widgets.h"
+#include "kit/MeshSceneLayout.h"
 
 using namespace abinitio;
 
@@ -40,8 +41,8 @@ const vec3 background(.18f, .2f, .24f);
 // Saturated and far apart, so a probe can tell the meshes apart by their dominant channel.
 const vec3 palette[] = {{.85f, .22f, .2f}, {.25f, .75f, .3f}, {.25f, .4f, .92f}, {.85f, .75f, .2f}};
 constexpr int kPalette = 4;
-constexpr float kScale = .55f;  // each mesh fits in +/-1 and is placed at this scale
-constexpr float kTint = .45f;   // how far the picked mesh's colour is lightened toward white
+using namespace abinitio::kit::mesh_scene_layout;  // kScale, the start meshes and camera
+constexpr float kTint = .45f;  // how far the picked mesh's colour is lightened toward white
 
 // A mesh of the scene and what was read into it (kept for saving).
 struct Item {
@@ -59,11 +60,9 @@ public:
     bool Init() override {
         spot = FindAsset(meshFile);
         if (spot.empty()) return Fail(std::string("cannot find asset ") + meshFile);
-        const float turns[3] = {150, 120, 210};
         for (int i = 0; i < 3; i++) {
             std::string error;
-            mat4 m = Translate(1.2f * (i - 1), 0, 0) * RotateY(turns[i]) * Scale(kScale);
-            if (!Add(spot, "", palette[i], m, &error)) return Fail(error);
+            if (!Add(spot, "", palette[i], StartToWorld(i), &error)) return Fail(error);
         }
         return true;
     }
@@ -126,7 +125,7 @@ private:
     int opened = 0;           // meshes added with O, to give each the next colour
     std::string spot;         // the shipped mesh's path
     Mover mover;
-    Camera camera{1, 1, vec3(12, 0, 0), vec3(0, 0, -7.5f), 30};
+    Camera camera = StartCamera();
 
     // Reads a mesh (and its texture, if any) and appends it; false with *error naming the file.
     bool Add(const std::string &file, const std::string &texture, vec3 color, const mat4 &toWorld,

@@ -20,6 +20,7 @@
 #include "abinitio/Draw.h"
 #include "abinitio/Text.h"
 #include "abinitio/Widgets.h"
+#include "kit/TextScene.h"
 
 using namespace abinitio;
 
@@ -28,25 +29,13 @@ namespace {
 const vec3 background(.96f, .95f, .9f), ink(.1f, .1f, .3f), cubeColor(.5f, .5f, .55f),
     labelColor(.75f, .1f, .1f), curveColor(.6f, .6f, .6f), pointColor(.85f, .1f, .1f);
 
-// The lines of the default variant: font (false: Open Sans, true: Hack), size, text; laid from the
-// top down, 12 pixels from the left. Lines of different sizes are spaced by their fonts' metrics:
-// from one baseline to the next is the upper line's descent plus the lower line's ascent and its
-// font's line gap (its line height less ascent and descent), so a small line under a big one
-// clears the big one's descenders and never crowds it.
-struct TextLine {
-    bool mono;
-    float size;
-    const char *text;
-};
-const TextLine lines[] = {{false, 14, "Open Sans 14: text at a pixel"},
-                          {false, 20, "Open Sans 20: Bézier"},
-                          {false, 28, "Open Sans 28"},
-                          {false, 40, "Sans 40"},
-                          {true, 16, "Hack 16: monospace"},
-                          {true, 24, "Hack 24 {}"}};
+// The lines of the default variant, the cube, the curve and the view: kit/TextScene.h. Lines of
+// different sizes are spaced by their fonts' metrics: from one baseline to the next is the upper
+// line's descent plus the lower line's ascent and its font's line gap (its line height less ascent
+// and descent), so a small line under a big one clears the big one's descenders and never crowds it.
+using namespace abinitio::kit::text_scene;
 
-// The S-curve of the curve variants (an inflection halfway) in the z = 0 plane, and its text.
-const Bezier sCurve(vec3(-1.4f, -.4f, 0), vec3(-.6f, 1.5f, 0), vec3(.6f, -1.5f, 0), vec3(1.4f, .4f, 0));
+// The curve variants' text.
 const char *curveText = "Text follows a Bézier curve!";
 constexpr float curveTextSize = 22;
 
@@ -61,8 +50,8 @@ class TextSizes : public Demo {
 public:
     bool Init() override {
         std::string error;
-        for (int i = 0; i < int(std::size(lines)); i++) {
-            const TextLine &l = lines[i];
+        for (int i = 0; i < int(std::size(kLines)); i++) {
+            const TextLine &l = kLines[i];
             if (!fonts[i].Load(l.mono ? MonospaceFontFile() : DefaultFontFile(), int(l.size), &error))
                 status = error;  // the default font stands in
         }
@@ -108,10 +97,10 @@ public:
     }
 
 private:
-    Camera camera{1, 1, vec3(0, 0, 0), vec3(0, 0, -6), 30};
+    Camera camera = StartCamera();
     Mover mover;
-    Bezier curve = sCurve;
-    Font fonts[std::size(lines)];
+    Bezier curve = kCurve;
+    Font fonts[std::size(kLines)];
 
     // Text sizes are pixels in a 400-pixel window, scaled with the window (within reason) so that the
     // layout holds in small previews and on high-density screens.
@@ -119,23 +108,22 @@ private:
     // The initial curve and view.
     void Reset() {
         mover.Unset();
-        curve = sCurve;
-        camera = Camera(std::max(1, Width()), std::max(1, Height()), vec3(0, 0, 0), vec3(0, 0, -6), 30);
+        curve = kCurve;
+        camera = StartCamera(Width(), Height());
     }
 
     // Pixel-positioned lines at the upper left; a turning cube with labelled corners at the lower right.
     void DisplayLinesAndCube(double time) {
-        float y = float(Height()) - 10, scale = TextScale(), descent = 0;
-        for (int i = 0; i < int(std::size(lines)); i++) {
+        float y = float(Height()) - kLineTop, scale = TextScale(), descent = 0;
+        for (int i = 0; i < int(std::size(kLines)); i++) {
             const Font &font = fonts[i];
-            float size = scale * lines[i].size;
+            float size = scale * kLines[i].size;
             float gap = font.LineHeight(size) - font.Ascender(size) + font.Descender(size);
             y -= descent + std::max(0.f, gap) + font.Ascender(size);
-            fonts[i].Draw(lines[i].text, 12, y, Width(), Height(), ink, size);
+            fonts[i].Draw(kLines[i].text, kLineLeft, y, Width(), Height(), ink, size);
             descent = -font.Descender(size);
         }
-        // the cube: centred at (.7, -.7, 0), half-size .45, turning 40 degrees a second about y
-        mat4 model = Translate(.7f, -.7f, 0) * RotateY(40 * float(time)) * RotateX(20) * Scale(.45f);
+        mat4 model = CubeModel(time);  // centred at (.7, -.7, 0), half-size .45, turning about y
         mat4 fullview = camera.fullview * model;
         UseDrawShader(fullview, Width(), Height());
         vec3 corners[8];

@@ -14,6 +14,7 @@
 #include "abinitio/Demo.h"
 #include "abinitio/Draw.h"
 #include "abinitio/Widgets.h"
+#include "kit/CoonsPatchScene.h"
 #include "kit/PatchRenderer.h"
 
 using namespace abinitio;
@@ -24,12 +25,8 @@ namespace {
 const vec3 background(.95f, .95f, .93f), polygonColor(.45f, .45f, .45f), pointColor(.85f, .1f, .1f),
     curveColor(.05f, .35f, .85f), surfaceColor(.9f, .7f, .2f);
 
-// The boundary control points in order around the patch (CoonsPatch::FromRing): corners 0, 3, 6, 9
-// on a square, the curves' inner points pushed up and down so each boundary is a different S or arch.
-const vec3 initialRing[12] = {vec3(-1, -1, 0), vec3(-.33f, -1, .6f), vec3(.33f, -1, -.3f),
-                              vec3(1, -1, 0),  vec3(1, -.33f, .5f),  vec3(1, .33f, .5f),
-                              vec3(1, 1, 0),   vec3(.33f, 1, -.5f),  vec3(-.33f, 1, .3f),
-                              vec3(-1, 1, 0),  vec3(-1, .33f, -.4f), vec3(-1, -.33f, .4f)};
+// The boundary ring (corners on a square, each boundary a different S or arch) and the view.
+using namespace abinitio::kit::coons_patch_scene;
 
 class CoonsSurface : public Demo {
 public:
@@ -75,7 +72,7 @@ public:
     }
 
 private:
-    Camera camera{1, 1, vec3(-55, 0, 0), vec3(0, -.2f, -5), 30};
+    Camera camera = StartCamera();
     Mover mover;
     vec3 ring[12];
     PatchRenderer renderer;
@@ -93,8 +90,8 @@ private:
     }
     void Reset() {
         mover.Unset();
-        std::copy(initialRing, initialRing + 12, ring);
-        camera = Camera(std::max(1, Width()), std::max(1, Height()), vec3(-55, 0, 0), vec3(0, -.2f, -5), 30);
+        std::copy(kRing, kRing + 12, ring);
+        camera = StartCamera(Width(), Height());
         SetVertices();
     }
     // Refills the GPU buffer from the patch the ring now defines.

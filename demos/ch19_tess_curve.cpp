@@ -15,6 +15,7 @@
 #include "abinitio/Draw.h"
 #include "abinitio/GLObjects.h"
 #include "abinitio/Widgets.h"
+#include "kit/TessScenes.h"
 
 using namespace abinitio;
 
@@ -55,7 +56,7 @@ const char *pixelShader = R"(
 constexpr int kDefaultRes = 24;  // segments: the polyline's corners just show at full size
 constexpr int kMaxRes = 64;      // GL_MAX_TESS_GEN_LEVEL is at least 64
 constexpr float kDiskSize = 14;  // control points' disks, pixels
-const vec3 kPoints[4] = {{-1.2f, -.6f, 0}, {-.6f, .9f, .3f}, {.7f, .8f, -.3f}, {1.1f, -.5f, 0}};
+const vec3 (&kPoints)[4] = kit::tess_scenes::kCurvePoints;  // the start curve
 
 class TessCurve : public Demo {
 public:
@@ -124,7 +125,7 @@ private:
     int res = kDefaultRes;
     Mover mover;
     // Head on, 6 units away: the curve spans about two thirds of the width.
-    Camera camera{1, 1, vec3(0, 0, 0), vec3(0, 0, -6), 30};
+    Camera camera = kit::tess_scenes::CurveCamera();
 };
 
 ABINITIO_DEMO(TessCurve,

@@ -32,12 +32,14 @@
 #include "abinitio/PixelArrays.h"
 #include "abinitio/Texture.h"
 #include "kit/DepthFromTexture.h"
+#include "kit/MeshScene.h"
+#include "kit/TessScenes.h"
 
 using namespace abinitio;
 
 namespace {
 const vec3 background(.95f, .95f, .93f), cowColor(.9f, .6f, .3f);
-constexpr float kDisplacement = .06f, kIncline = .06f;
+constexpr float kDisplacement = kit::tess_scenes::kMeshDisplacement, kIncline = .06f;
 constexpr int textureUnit = 0, normalUnit = 1, heightUnit = 2;
 const char *meshFile = "meshes/spot/spot_triangulated.obj", *textureFile = "meshes/spot/spot_texture.png";
 
@@ -254,7 +256,7 @@ public:
     }
 
 private:
-    Camera camera{1, 1, vec3(15, 145, 0), vec3(0, 0, -5), 30};
+    Camera camera = kit::mesh_scene::StartCamera();  // the mesh demo's view
     Mesh mesh;  // reads and standardises the file; drawn here with the tessellation shaders
     Program program;
     VertexArray vao;

@@ -16,6 +16,7 @@
 #include "abinitio/GLObjects.h"
 #include "abinitio/Texture.h"
 #include "kit/QuadPatch.h"
+#include "kit/TessScenes.h"
 
 using namespace abinitio;
 using namespace abinitio::kit;
@@ -127,7 +128,7 @@ private:
     Texture textureMap;
     bool wireframe = false;
     // Tilted 25 degrees toward the viewer so the cylinder's open top and the torus's hole show.
-    Camera camera{1, 1, vec3(25, 0, 0), vec3(0, 0, -6.8f), 30};
+    Camera camera = kit::tess_scenes::ShapesCamera();
 };
 
 ABINITIO_DEMO(TessShapes, {.id = "tess-shapes",

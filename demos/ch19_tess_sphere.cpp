@@ -18,6 +18,7 @@
 #include "abinitio/ImageOps.h"
 #include "abinitio/Texture.h"
 #include "kit/QuadPatch.h"
+#include "kit/TessScenes.h"
 
 using namespace abinitio;
 using namespace abinitio::kit;
@@ -164,7 +165,7 @@ private:
     Texture textureMap, heightField, bumpMap;
     bool displace = true, useBump = true, wireframe = false;
     // Head on, the globe (radius 1, up to 1.08 displaced) filling about three quarters of the height.
-    Camera camera{1, 1, vec3(0, 0, 0), vec3(0, 0, -5), 30};
+    Camera camera = kit::tess_scenes::SphereCamera();
 };
 
 ABINITIO_DEMO(

@@ -24,6 +24,7 @@
 #include "abinitio/GLObjects.h"
 #include "abinitio/ImageOps.h"
 #include "abinitio/Texture.h"
+#include "kit/TessScenes.h"
 
 using namespace abinitio;
 
@@ -233,7 +234,7 @@ private:
     Texture heightField, bumpMap, textureMap;
     bool wireframe = false, useBump = true;
     // Looking down on the terrain at 55 degrees from the front, the quad filling most of the window.
-    Camera camera{1, 1, vec3(-55, 0, 0), vec3(0, .1f, -4.8f), 30};
+    Camera camera = kit::tess_scenes::TerrainCamera();
 };
 
 ABINITIO_DEMO(

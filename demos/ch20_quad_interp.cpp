@@ -20,6 +20,7 @@
 #include "abinitio/GLObjects.h"
 #include "abinitio/ImageOps.h"
 #include "abinitio/Texture.h"
+#include "kit/QuadInterpScene.h"
 
 using namespace abinitio;
 
@@ -229,7 +230,7 @@ private:
     Buffer vbo, ebo;
     Texture texture;
     int nIndices = 0;
-    Camera camera{1, 1, vec3(0, 0, 0), vec3(0, 0, -7.5f), 30};
+    Camera camera = kit::quad_interp_scene::StartCamera();
 
     // Where each side's quad stands (side 0 left, 1 right), tilted back: the sphere with its pole
     // tipped toward the viewer, the square of the perspective variant steep and near.

@@ -14,6 +14,7 @@
 #include "abinitio/Demo.h"
 #include "abinitio/GLObjects.h"
 #include "kit/Torus.h"
+#include "kit/WireframeScene.h"
 
 using namespace abinitio;
 using namespace abinitio::kit;
@@ -93,7 +94,7 @@ public:
         if (!program) return Fail("wireframe shaders: " + LastShaderError());
         std::vector<vec3> points, normals;
         std::vector<int3> triangles;
-        Torus(24, 12, 1, .4f, points, normals, triangles);
+        wireframe_scene::WireframeTorus(points, normals, triangles);
         count = int(triangles.size()) * 3;
         vao.Create();
         size_t pSize = points.size() * sizeof(vec3);
@@ -147,7 +148,7 @@ private:
     Buffer vbo, ebo;
     int count = 0;
     float lineWidth = 1;  // half the line's width in pixels: the distance at which the blend starts
-    Camera camera{1, 1, vec3(35, 20, 0), vec3(0, 0, -6), 30};
+    Camera camera = wireframe_scene::StartCamera();
 };
 
 ABINITIO_DEMO(Wireframe,

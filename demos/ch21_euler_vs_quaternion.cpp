@@ -17,6 +17,7 @@
 #include "abinitio/Draw.h"
 #include "abinitio/Quaternion.h"
 #include "abinitio/Text.h"
+#include "kit/EulerVsQuaternionScene.h"
 
 using namespace abinitio;
 
@@ -26,18 +27,8 @@ const vec3 background(.16f, .18f, .22f);
 const vec3 axisColors[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 const vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 constexpr int kSteps = 6;  // in-between frames at every 1/kSteps of the way
-// The slerp's fixed axis: the second key is a 120-degree turn about (1, 1, 1).
-const vec3 kAxis = normalize(vec3(1, 1, 1));
-// The oblique view, 47 degrees off the fixed axis, and the side view: from the middle of the
-// quaternion's sweep (direction (1, 1, -2)) with the fixed axis up, so the circle its tips sweep
-// (at height 1/sqrt(3) up that axis) is seen edge-on. Each looks at the middle of its picture.
-const mat4 kOblique =
-    LookAt(vec3(.1f, .15f, 0) + 4.5f * normalize(vec3(-.3f, .9f, 2.2f)), vec3(.1f, .15f, 0));
-// The side view's eye is in the circle's plane, or perspective would open the line into an ellipse.
-const mat4 kSide = LookAt(kAxis / std::sqrt(3.f) + 3.6f * normalize(vec3(1, 1, -2)), .25f * kAxis, kAxis);
-
-// Linear Euler angles: s of the way to 90 about z, then s of the way to 90 about y.
-mat4 EulerAt(float s) { return RotateY(90 * s) * RotateZ(90 * s); }
+// The fixed axis, the oblique and side views, and the linear Euler angles (EulerAt).
+using namespace abinitio::kit::euler_vs_quaternion_scene;
 
 class EulerVsQuaternion : public Demo {
 public:
@@ -45,7 +36,7 @@ public:
         qb = Quaternion(EulerAt(1));
         return true;
     }
-    void Resize(int width, int height) override { persp = Perspective(30, float(width) / height, .1f, 100); }
+    void Resize(int width, int height) override { persp = PanelPerspective(float(width) / height); }
     // Space pauses the interpolation: the picture then holds still.
     bool Animating() const override { return !paused; }
     void Display(double time) override {

@@ -13,6 +13,7 @@
 #include "abinitio/Draw.h"
 #include "abinitio/Mesh.h"
 #include "abinitio/Text.h"
+#include "kit/AnimateScene.h"
 #include "kit/Shapes.h"
 
 using namespace abinitio;
@@ -21,7 +22,8 @@ using namespace abinitio::kit;
 namespace {
 
 const vec3 background(.55f, .68f, .82f);
-constexpr float kRadius = .35f, kFloor = -1.f, kHeight = 1.6f;
+using kit::animate_scene::kFloor;
+constexpr float kRadius = .35f, kHeight = 1.6f;
 constexpr float kContact = .1f;   // fraction of the bounce on either side of contact that squashes
 constexpr float kSquash = .35f;   // the y scale loses this much at contact
 constexpr float kStretch = .25f;  // the y scale gains this much at top speed
@@ -62,7 +64,7 @@ public:
 
 private:
     Mesh ball, floor;
-    mat4 view = Translate(0, -.2f, -6.5f), persp;
+    mat4 view = kit::animate_scene::kView, persp;
 
     bool Rigid() const { return VariantIs("rigid"); }
     // The ball's matrix at time s: position on its arc, then the squash or stretch about its centre.

@@ -1,8 +1,8 @@
 // Probes of chapter 3's ray tracer (sec. 3.2-3.3, fig. 3-5): the spheres move; a floor point in a
 // sphere's shadow is darker than a lit one nearby; the mirror shows the room; each exercise variant
 // changes what the book says it changes; Tab selects the first variant. Where a probe must know
-// where something is, it works that out from the scene below, which mirrors ch03_raytrace.cpp and
-// the defaults of raytrace.glsl (change them together); the demo reloads its edited shader file.
+// where something is, it works that out from the demo's scene (kit/RaytraceScene.h); the demo
+// reloads its edited shader file.
 #include <unistd.h>
 
 #include <chrono>
@@ -16,48 +16,34 @@
 #include "abinitio/DemoRunner.h"
 #include "abinitio/GLObjects.h"
 #include "abinitio/ShaderFile.h"
+#include "kit/RaytraceScene.h"
 
 namespace abinitio::test {
 namespace {
 
-// ----- the scene, as ch03_raytrace.cpp and raytrace.glsl set it up
-const vec3 eye(0, 1.9f, -2.9f), viewDirection(0, -0.7f, 1), light(0.9f, 2.5f, -0.4f);
-const float fieldOfView = 58, floorY = -3;
-const vec4 startSpheres[3] = {vec4(-1.6f, -1.3f, 0.9f, 0.55f), vec4(0, -1.0f, 0.8f, 0.95f),
-                              vec4(1.6f, -1.6f, 0.7f, 0.45f)};
-const int mirror = 1, purple = 2;
-const float bounceHeight = 2.3f, bouncePeriod = 1.3f;
+using namespace abinitio::kit::raytrace_scene;
 
+// ----- the scene (kit/RaytraceScene.h): where the spheres are at time t, as the demo moves them
 struct Spheres {
     vec4 s[3];
 };
-
-// Where the spheres are at time t: revolving about their centre of mass at 60 degrees a second, or,
-// bouncing, the middle one on a parabola from the floor.
 Spheres SpheresAt(double t, bool bounce = false) {
-    vec4 ave = (startSpheres[0] + startSpheres[1] + startSpheres[2]) / 3;
-    float a = float(-60 * t * M_PI / 180), c = std::cos(a), s = std::sin(a);
     Spheres out;
-    for (int i = 0; i < 3; i++) {
-        vec4 q = startSpheres[i] - ave;
-        out.s[i] =
-            vec4(q.x * c - q.z * s + ave.x, startSpheres[i].y, q.x * s + q.z * c + ave.z, startSpheres[i].w);
-    }
-    if (bounce) {
-        double u = std::fmod(t, bouncePeriod) / bouncePeriod;
-        out.s[mirror].y = floorY + startSpheres[mirror].w + bounceHeight * float(4 * u * (1 - u));
-    }
+    MoveSpheres(t, bounce, out.s);
     return out;
 }
+const vec3 eye = kViewPoint, light = kLight;
+const float floorY = kFloorY;
+const int mirror = kMirror, purple = kPurple;
 
 vec3 Centre(const vec4 &s) { return vec3(s.x, s.y, s.z); }
 
 // The camera's axes, as RayDirection in raytrace.glsl builds them.
 struct Camera {
-    vec3 forward = normalize(viewDirection);
+    vec3 forward = normalize(kViewDirection);
     vec3 right = normalize(cross(vec3(0, 1, 0), forward));
     vec3 up = cross(forward, right);
-    float h = std::tan(fieldOfView * float(M_PI) / 360);
+    float h = std::tan(kFieldOfView * float(M_PI) / 360);
 };
 
 // The pixel (x, y from the bottom) where point p appears in a w x h picture.
@@ -234,7 +220,7 @@ TEST(Probe, RayTraceGlassVariantShowsTheRoomBehindUpsideDown) {
 }
 
 TEST(Probe, RayTraceBounceVariantChangesTheMirrorsHeight) {
-    const double t0 = 0, t1 = bouncePeriod / 2;  // on the floor, at the top
+    const double t0 = 0, t1 = kBouncePeriod / 2;  // on the floor, at the top
     int resting = 0, highest = 0;
     for (bool bounce : {false, true}) {
         const char *variant = bounce ? "bounce" : "";

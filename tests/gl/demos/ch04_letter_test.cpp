@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "Harness.h"
+#include "kit/LetterScenes.h"
 #include "probes/Letter.h"
 
 namespace abinitio::test {
@@ -13,8 +14,10 @@ namespace {
 
 using namespace probes;
 
-// The letter's corners in window pixels, as the letter demo places them (SetUnitSize to .9).
-std::vector<vec2> LetterPixels(int w, int h) { return PlacedLetter(.9f, mat4(), w, h); }
+// The letter's corners in window pixels, as the letter demo places them (kit/LetterScenes.h).
+std::vector<vec2> LetterPixels(int w, int h) {
+    return PlacedLetter(letter_scenes::kLetterUnitSize, mat4(), w, h);
+}
 
 // Pixels farther than 1.5 from the letter's outline that differ from what the letter predicts: the
 // interpolated vertex colours inside, the white background outside.

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "Harness.h"
+#include "kit/LetterScenes.h"
 #include "probes/Letter.h"
 
 namespace abinitio::test {
@@ -14,8 +15,10 @@ namespace {
 using namespace probes;
 
 // The letter's corners in window pixels after the clip-space transform m (the demo's letter is
-// SetUnitSize'd to .7).
-std::vector<vec2> Placed(const mat4 &m, int w, int h) { return PlacedLetter(.7f, m, w, h); }
+// SetUnitSize'd to kit/LetterScenes.h's size).
+std::vector<vec2> Placed(const mat4 &m, int w, int h) {
+    return PlacedLetter(kit::letter_scenes::kRotateLetterUnitSize, m, w, h);
+}
 
 // Fraction of the pixels (farther than 1.5 pixels from any outline) whose colour differs from
 // the letters placed as given: interpolated vertex colours inside, grey outside.

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "Harness.h"
+#include "kit/LetterScenes.h"
 #include "probes/Letter.h"
 
 namespace abinitio::test {
@@ -14,9 +15,13 @@ namespace {
 using namespace probes;
 
 // Fraction of pixels (farther than 1.5 pixels from the outline) that differ from the letter
-// (SetUnitSize'd to .7) seen through view m with no projection: colours inside, grey outside.
+// (SetUnitSize'd as kit/LetterScenes.h says) seen through view m with no projection: colours inside, grey
+// outside.
 double Mismatch(const Image &image, const mat4 &m) {
-    return CompareLetters(image, {PlacedLetter(.7f, m, image.width, image.height)}, {128, 128, 128})
+    return CompareLetters(
+               image,
+               {PlacedLetter(kit::letter_scenes::kRotateLetter3DUnitSize, m, image.width, image.height)},
+               {128, 128, 128})
         .Fraction();
 }
 

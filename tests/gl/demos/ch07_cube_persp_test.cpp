@@ -4,20 +4,24 @@
 // predict.
 #include <cmath>
 
+#include "kit/CubePerspScene.h"
 #include "probes/Cube.h"
 
 namespace abinitio::test {
 namespace {
 
 using namespace probes;
+using namespace kit::cube_persp_scene;
 
-// The demo starts turned by (-30, 15) degrees; this drag (0.3 degree per pixel) undoes it.
-const std::string kHeadOn = Drag(100, 100, 100, 50, .5);
+// The demo starts turned by kStartRotation (-30, 15 degrees); this drag (at kRotSpeed degrees per
+// pixel; mouse y up turns the other way about X) undoes it: (+100, +50) pixels.
+const std::string kHeadOn = Drag(100, 100, -kStartRotation.x / kRotSpeed, kStartRotation.y / kRotSpeed, .5);
 
-// Height in pixels of the unrotated cube's near face (cube half-size .05 at distance 1 - stretch)
-// in a viewport h pixels tall with vertical field of view fov.
-double FaceHeight(int h, double fov = 30, double distance = 1, double stretch = .05) {
-    return .05 / (distance - stretch) / std::tan(fov / 2 * 3.14159265 / 180) * h;
+// Height in pixels of the unrotated cube's near face (cube half-size kCubeSize at distance
+// 1 - stretch) in a viewport h pixels tall with vertical field of view fov.
+double FaceHeight(int h, double fov = kFieldOfView, double distance = -kStartTranslation.z,
+                  double stretch = kCubeSize) {
+    return kCubeSize / (distance - stretch) / std::tan(fov / 2 * 3.14159265 / 180) * h;
 }
 
 PROBE_TEST("cube-persp", CubePerspSolidLeftOutlinedRight) {
@@ -76,10 +80,10 @@ PROBE_TEST("cube-persp", CubePerspFarFaceIsSmaller) {
     std::vector<float> x = Crossings(image, 256, 512, 1024);
     ASSERT_EQ(x.size(), 4u) << "expected the near and far faces' vertical edges";
     double outer = x[3] - x[0], inner = x[2] - x[1];
-    double stretch = .05 * std::pow(1.1, 5);
+    double stretch = kCubeSize * std::pow(1.1, 5);
     EXPECT_GT(outer, inner + 4);
     EXPECT_NEAR(outer / inner, (1 + stretch) / (1 - stretch), .04);
-    EXPECT_NEAR(outer, FaceHeight(512, 30, 1, stretch), 2);
+    EXPECT_NEAR(outer, FaceHeight(512, kFieldOfView, -kStartTranslation.z, stretch), 2);
 }
 
 // The unrotated cube's silhouette (its near face) in the left viewport is square and as tall as the
@@ -143,8 +147,8 @@ PROBE_TEST("cube-persp", CubePerspWheelDolliesTheBooksWay) {
         Left(Render("cube-persp", "", 512, 256, 1, "0.1 wheel 1; 0.2 wheel 1; " + kHeadOn)).Height();
     double nearer =
         Left(Render("cube-persp", "", 512, 256, 1, "0.1 wheel -1; 0.2 wheel -1; " + kHeadOn)).Height();
-    EXPECT_NEAR(nearer / base, FaceHeight(256, 30, .8) / FaceHeight(256), .04);
-    EXPECT_NEAR(farther / base, FaceHeight(256, 30, 1.2) / FaceHeight(256), .04);
+    EXPECT_NEAR(nearer / base, FaceHeight(256, kFieldOfView, .8) / FaceHeight(256), .04);
+    EXPECT_NEAR(farther / base, FaceHeight(256, kFieldOfView, 1.2) / FaceHeight(256), .04);
 }
 
 // Colour near each corner of the left viewport's cube silhouette, 4 pixels in:

@@ -2,6 +2,7 @@
 // turns with a drag to show its back, mirrored.
 #include <algorithm>
 
+#include "kit/ExtrudedLetterScene.h"
 #include "probes/Cube.h"
 
 namespace abinitio::test {
@@ -9,8 +10,10 @@ namespace {
 
 using namespace probes;
 
-// extruded-letter starts turned by (-35, 20) degrees; this drag undoes it.
-const std::string kLetterHeadOn = Drag(100, 100, 35 / .3f, 20 / .3f, .5);
+// extruded-letter starts turned by kStartRotation (-35, 20 degrees); this drag undoes it.
+using kit::extruded_letter_scene::kRotSpeed, kit::extruded_letter_scene::kStartRotation;
+const std::string kLetterHeadOn =
+    Drag(100, 100, -kStartRotation.x / kRotSpeed, kStartRotation.y / kRotSpeed, .5);
 
 // The letter's ivory side walls: bright, low in saturation, a little warm.
 bool IsWall(Rgb p) { return p.r > 120 && p.r >= p.g && p.g >= p.b && p.r - p.b < 60 && p.r - p.b > 8; }

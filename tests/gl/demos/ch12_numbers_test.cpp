@@ -11,6 +11,7 @@
 #include "abinitio/Embedded.h"
 #include "abinitio/MeshBasics.h"
 #include "kit/Cube.h"
+#include "kit/NumbersScene.h"
 
 namespace abinitio::test {
 using namespace abinitio::kit;
@@ -55,8 +56,7 @@ PROBE_TEST("numbers", NumbersBesideEveryCubeCorner) {
     Image image = Render("numbers", "cube", kSize, kSize);
     ASSERT_FALSE(image.Empty());
     std::vector<vec3> points(std::begin(cube::points), std::end(cube::points));
-    LabelCheck c =
-        CheckLabels(image, points, Camera(kSize, kSize, vec3(20, -30, 0), vec3(0, 0, -8), 30).fullview);
+    LabelCheck c = CheckLabels(image, points, kit::numbers_scene::CubeCamera(kSize, kSize).fullview);
     std::printf("cube: %d label pixels, %d stray, %d of %d corners labelled\n", c.labelPixels, c.stray,
                 c.pointsLabelled, c.points);
     EXPECT_GT(c.labelPixels, 8 * 10);
@@ -77,8 +77,7 @@ PROBE_TEST("numbers", NumbersBesideEveryFaceVertex) {
     const char *text = EmbeddedText("face.txt");
     ASSERT_TRUE(text && ReadFaceData(text, points, triangles, creases));
     SetUnitSize(points);
-    LabelCheck c =
-        CheckLabels(image, points, Camera(kSize, kSize, vec3(0, 0, 0), vec3(0, 0, -4), 30).fullview);
+    LabelCheck c = CheckLabels(image, points, kit::numbers_scene::FaceCamera(kSize, kSize).fullview);
     std::printf("face: %d label pixels, %d stray, %d of %d vertices labelled\n", c.labelPixels, c.stray,
                 c.pointsLabelled, c.points);
     EXPECT_GT(c.labelPixels, c.points * 10);

@@ -15,6 +15,7 @@
 #include "abinitio/Camera.h"
 #include "abinitio/Embedded.h"
 #include "abinitio/MeshBasics.h"
+#include "kit/SmoothFaceScene.h"
 #include "probes/Texels.h"
 
 namespace abinitio::test {
@@ -37,7 +38,7 @@ struct Face {
         EXPECT_TRUE(text && ReadFaceData(text, points, triangles, creases, &error)) << error;
         ReflectHalf(points, triangles, 0, 1e-3f);
         SetUnitSize(points);
-        mat4 view = Camera(kSize, kSize, vec3(0, 20, 0), vec3(0, 0, -5), 30).fullview;
+        mat4 view = kit::smooth_face_scene::StartCamera(kSize, kSize).fullview;
         for (vec3 p : points) {
             uvs.push_back(vec2(1 + p.x, 1 + p.y) * .5f);
             screen.push_back(ScreenPoint(p, view, kSize, kSize));
@@ -156,7 +157,7 @@ std::vector<vec2> EyePixels() {
     ReflectHalf(points, triangles, 0, 1e-3f);
     SetUnitSize(points);
     vec3 eye = points[kEyeVertex], mirrored(-eye.x, eye.y, eye.z);
-    mat4 view = Camera(kSize, kSize, vec3(0, 20, 0), vec3(0, 0, -5), 30).fullview;
+    mat4 view = kit::smooth_face_scene::StartCamera(kSize, kSize).fullview;
     EXPECT_TRUE(std::any_of(points.begin(), points.end(), [&](vec3 p) {
         return length(p - mirrored) < 1e-4f;
     })) << "the mirrored eye vertex is missing";

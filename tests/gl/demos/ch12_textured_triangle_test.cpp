@@ -14,6 +14,7 @@
 
 #include "Harness.h"
 #include "abinitio/Camera.h"
+#include "kit/TexturedTriangleScene.h"
 #include "probes/Texels.h"
 
 namespace abinitio::test {
@@ -23,13 +24,10 @@ using namespace probes;
 
 constexpr int kSize = 400;
 
-// The demo's triangles and uvs (TexturedTriangle in ch12_textured_triangle.cpp) and its initial view.
-const vec3 bookPoints[] = {{-.4f, -.5f, 0}, {-.1f, .8f, 0}, {.6f, -.5f, 0}};
-const vec3 movedPoints[] = {{-.4f, -.5f, 0}, {.5f, .8f, 0}, {.6f, -.5f, 0}};
-const vec2 bookUvs[] = {{0, 0}, {0, 1}, {1, 1}};
-const vec2 changedUvs[] = {{0, 1}, {1, 1}, {1, 0}};
+// The demo's triangles and uvs and its initial view (kit/TexturedTriangleScene.h).
+using namespace kit::textured_triangle_scene;
 
-mat4 TriangleView() { return Camera(kSize, kSize, vec3(0, 0, 0), vec3(-.1f, -.15f, -3), 30).fullview; }
+mat4 TriangleView() { return StartCamera(kSize, kSize).fullview; }
 
 // Compares the image with texture t mapped by uvs onto the triangle pts, at barycentric grid points.
 Matches CompareTriangle(const Image &image, const Image &t, const vec3 *pts, const vec2 *uvs) {
@@ -57,16 +55,16 @@ PROBE_TEST("textured-triangle", TriangleUvTestTexelsLandWhereUvsSay) {
         const char *variant;
         const vec3 *pts;
         const vec2 *uvs, *wrongUvs;
-    } cases[] = {{"", bookPoints, bookUvs, changedUvs},
-                 {"changed-uvs", bookPoints, changedUvs, bookUvs},
-                 {"changed-shape", movedPoints, bookUvs, changedUvs}};
+    } cases[] = {{"", kBookPoints, kBookUvs, kChangedUvs},
+                 {"changed-uvs", kBookPoints, kChangedUvs, kBookUvs},
+                 {"changed-shape", kMovedPoints, kBookUvs, kChangedUvs}};
     for (const Case &c : cases) {
         Image image = Render("textured-triangle", c.variant, kSize, kSize, .2, "0.1 key T");
         ASSERT_FALSE(image.Empty());
         Matches right = CompareTriangle(image, uvTest, c.pts, c.uvs);
         Matches wrong = CompareTriangle(image, uvTest, c.pts, c.wrongUvs);
         Matches wrongShape =
-            CompareTriangle(image, uvTest, c.pts == bookPoints ? movedPoints : bookPoints, c.uvs);
+            CompareTriangle(image, uvTest, c.pts == kBookPoints ? kMovedPoints : kBookPoints, c.uvs);
         std::printf("%s: %d of %d match; wrong uvs %d of %d; wrong shape %d of %d\n", c.variant,
                     right.matched, right.checked, wrong.matched, wrong.checked, wrongShape.matched,
                     wrongShape.checked);
@@ -91,8 +89,8 @@ PROBE_TEST("textured-triangle", TrianglePhotoFollowsUvs) {
     for (int i = 1; i < n; i++)
         for (int j = 1; i + j < n; j++) {
             float b1 = float(i) / n, b2 = float(j) / n, b0 = 1 - b1 - b2;
-            vec3 p = bookPoints[0] * b0 + bookPoints[1] * b1 + bookPoints[2] * b2;
-            vec2 uv = bookUvs[0] * b0 + bookUvs[1] * b1 + bookUvs[2] * b2;
+            vec3 p = kBookPoints[0] * b0 + kBookPoints[1] * b1 + kBookPoints[2] * b2;
+            vec2 uv = kBookUvs[0] * b0 + kBookUvs[1] * b1 + kBookUvs[2] * b2;
             vec2 s = ScreenPoint(p, view, kSize, kSize);
             Rgb pixel = Pixel(image, int(s.x), int(s.y));
             int x = int(uv.x * (photo.width - 1)), y = int(uv.y * (photo.height - 1));
@@ -117,9 +115,8 @@ namespace abinitio::test::bump {
 namespace {
 
 constexpr int kSize = 400;
-// The demo's triangle, uvs and view (demos/ch12_textured_triangle.cpp).
-const vec3 kPoints[] = {{-.4f, -.5f, 0}, {-.1f, .8f, 0}, {.6f, -.5f, 0}};
-const vec2 kUvs[] = {{0, 0}, {0, 1}, {1, 1}};
+// The demo's triangle, uvs and view (kit/TexturedTriangleScene.h).
+using namespace kit::textured_triangle_scene;
 
 // The largest height step (0..255) between neighbours within r texels of uv in the depth map.
 int Relief(const Image &depth, vec2 uv, int r) {
@@ -143,9 +140,9 @@ PROBE_TEST("textured-triangle", BumpVariantShadesTheDepthMapsRelief) {
     Image bumped = Render("textured-triangle", "bump", kSize, kSize, .3),
           unbumped = Render("textured-triangle", "bump", kSize, kSize, .3, "0.1 key N");
     ASSERT_FALSE(bumped.Empty() || unbumped.Empty());
-    Camera camera(kSize, kSize, vec3(0, 0, 0), vec3(-.1f, -.15f, -3), 30);
+    Camera camera = StartCamera(kSize, kSize);
     vec2 s[3];
-    for (int k = 0; k < 3; k++) s[k] = ScreenPoint(kPoints[k], camera.fullview, kSize, kSize);
+    for (int k = 0; k < 3; k++) s[k] = ScreenPoint(kBookPoints[k], camera.fullview, kSize, kSize);
     auto edge = [](vec2 p, vec2 q, vec2 r) { return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x); };
     float area = edge(s[0], s[1], s[2]);
     double reliefDiff = 0, flatDiff = 0;
@@ -156,7 +153,7 @@ PROBE_TEST("textured-triangle", BumpVariantShadesTheDepthMapsRelief) {
             // barycentric weights (the triangle faces the eye head on, so they are the object's)
             float w0 = edge(s[1], s[2], q) / area, w1 = edge(s[2], s[0], q) / area, w2 = 1 - w0 - w1;
             if (std::min({w0, w1, w2}) < .02f) continue;
-            vec2 uv = w0 * kUvs[0] + w1 * kUvs[1] + w2 * kUvs[2];
+            vec2 uv = w0 * kBookUvs[0] + w1 * kBookUvs[1] + w2 * kBookUvs[2];
             int relief = Relief(depth, uv, 2), d = Distance(Pixel(bumped, x, y), Pixel(unbumped, x, y));
             if (relief >= 12) reliefDiff += d, nRelief++;
             if (relief <= 1) {

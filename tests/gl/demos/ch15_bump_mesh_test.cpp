@@ -7,17 +7,20 @@
 
 #include "Harness.h"
 #include "abinitio/Camera.h"
+#include "kit/BumpMeshScene.h"
+#include "kit/MeshScene.h"
+#include "probes/Geometry.h"
 
 namespace abinitio::test {
 namespace {
 
 constexpr int kSize = 320;
-const Rgb kBackground{46, 51, 61};
+const Rgb kBackground = probes::ToRgb(kit::mesh_scene::kBackground);  // (46, 51, 61)
 
-// Where the demo puts its light at first (demos/ch15_bump_mesh.cpp: eye space (-.6, .6, -3)).
+// Where the demo puts its light at first (kit/BumpMeshScene.h: eye space (-.6, .6, -3)).
 vec2 LightPixel() {
-    Camera camera(kSize, kSize, vec3(15, 145, 0), vec3(0, 0, -5), 30);
-    return ScreenPoint(vec3(-.6f, .6f, -3), camera.persp, kSize, kSize);
+    Camera camera = kit::mesh_scene::StartCamera(kSize, kSize);
+    return ScreenPoint(kit::bump_mesh_scene::kLightEye, camera.persp, kSize, kSize);
 }
 bool IsDisk(Rgb p) { return p.r > 150 && p.g < 90 && p.b < 90; }
 bool IsMesh(Rgb p) { return Distance(p, kBackground) > 12 && !IsDisk(p); }

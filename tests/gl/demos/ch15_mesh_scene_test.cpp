@@ -11,14 +11,21 @@
 
 #include "Harness.h"
 #include "abinitio/Assets.h"
+#include "kit/MeshSceneLayout.h"
 
 namespace abinitio::test {
 namespace {
 
 constexpr int kSize = 400, kBand = 40;  // the status text is in the top kBand rows
 const char *kId = "mesh-scene";
-// Where the three meshes are at the start (pixels), left to right: red, green, blue.
-constexpr float kRedX = 80, kGreenX = 200, kBlueX = 320, kMeshY = 200;
+// Where the three meshes' centres are at the start (pixels), left to right: red, green, blue
+// (about 80, 200 and 320; y 200).
+vec2 StartPixel(int i) {
+    using namespace kit::mesh_scene_layout;
+    return ScreenPoint(StartPlace(i), StartCamera(kSize, kSize).fullview, kSize, kSize);
+}
+const float kRedX = StartPixel(0).x, kGreenX = StartPixel(1).x, kBlueX = StartPixel(2).x,
+            kMeshY = StartPixel(1).y;
 
 enum Hue { None, Red, Green, Blue, Yellow };
 

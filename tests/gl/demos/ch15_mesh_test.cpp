@@ -12,12 +12,14 @@
 
 #include "Harness.h"
 #include "abinitio/MeshIO.h"
+#include "kit/MeshScene.h"
+#include "probes/Geometry.h"
 
 namespace abinitio::test {
 namespace {
 
 constexpr int kSize = 400;
-const Rgb kBackground{46, 51, 61};
+const Rgb kBackground = probes::ToRgb(kit::mesh_scene::kBackground);  // (46, 51, 61)
 
 bool IsBackground(Rgb p) { return Distance(p, kBackground) <= 3; }
 
@@ -133,7 +135,7 @@ namespace abinitio::test::stl {
 namespace {
 
 constexpr int kSize = 300;
-const Rgb kBackground{46, 51, 61};
+const Rgb kBackground = probes::ToRgb(kit::mesh_scene::kBackground);  // (46, 51, 61)
 
 bool IsMesh(Rgb p) { return Distance(p, kBackground) > 12; }
 

@@ -4,7 +4,7 @@
 // one side of it through the inflection (while the book's Frenet frame flips it, figure 17-3 bonus).
 // The six lines are six bands of ink, none touching the next, and the 16-pixel Hack line sits below
 // the 40-pixel line by at least that line's descent (spacing from the fonts' metrics).
-// The demo's layout, view and curve are repeated here.
+// The demo's layout, view and curve are kit/TextScene.h's.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -15,24 +15,14 @@
 #include "abinitio/Camera.h"
 #include "abinitio/Headless.h"
 #include "abinitio/Text.h"
+#include "kit/TextScene.h"
 
 namespace abinitio::test {
 namespace {
 
 constexpr int kSize = 400;
-const Camera kCamera(kSize, kSize, vec3(0, 0, 0), vec3(0, 0, -6), 30);
-const Bezier kCurve(vec3(-1.4f, -.4f, 0), vec3(-.6f, 1.5f, 0), vec3(.6f, -1.5f, 0), vec3(1.4f, .4f, 0));
-struct TextLine {
-    bool mono;
-    float size;
-    const char *text;
-};
-const TextLine kLines[] = {{false, 14, "Open Sans 14: text at a pixel"},
-                           {false, 20, "Open Sans 20: Bézier"},
-                           {false, 28, "Open Sans 28"},
-                           {false, 40, "Sans 40"},
-                           {true, 16, "Hack 16: monospace"},
-                           {true, 24, "Hack 24 {}"}};
+using namespace kit::text_scene;
+const Camera kCamera = StartCamera(kSize, kSize);
 
 // The demo's dark blue ink (anti-aliased edges included), and its red labels.
 bool IsInk(Rgb p) { return p.b > p.r + 25 && p.r < 170; }
@@ -52,7 +42,7 @@ PROBE_TEST("text", LinesLieInTheirFontsBoxes) {
     std::string error;
     ASSERT_TRUE(MakeHeadlessContextCurrent(Profile::Core, &error)) << error;
     std::vector<vec2> ink = Pixels(image, IsInk);
-    float y = kSize - 10;
+    float y = kSize - kLineTop;
     for (const TextLine &l : kLines) {
         Font font;
         ASSERT_TRUE(font.Load(l.mono ? MonospaceFontFile() : DefaultFontFile(), int(l.size), &error))
@@ -64,11 +54,11 @@ PROBE_TEST("text", LinesLieInTheirFontsBoxes) {
         int inside = 0, beyond = 0, nearEnd = 0;
         for (vec2 q : ink) {
             if (q.y < y0 || q.y > y1) continue;
-            if (q.x < 10 || q.x > 12 + width + 2)
+            if (q.x < kLineLeft - 2 || q.x > kLineLeft + width + 2)
                 beyond++;
             else
                 inside++;
-            if (q.x > 12 + width - .35f * l.size) nearEnd++;
+            if (q.x > kLineLeft + width - .35f * l.size) nearEnd++;
         }
         EXPECT_GT(inside, int(width * .2f)) << l.text << ": too little ink";
         EXPECT_EQ(beyond, 0) << l.text << ": ink outside its box";
@@ -80,7 +70,7 @@ PROBE_TEST("text", CubeLabelsFollowTheirCorners) {
     for (double time : {0., 1.}) {
         Image image = Render("text", "", kSize, kSize, time);
         ASSERT_FALSE(image.Empty());
-        mat4 model = Translate(.7f, -.7f, 0) * RotateY(40 * float(time)) * RotateX(20) * Scale(.45f);
+        mat4 model = CubeModel(time);
         for (int i = 0; i < 8; i++) {
             vec3 corner(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1);
             vec2 s = ScreenPoint(corner, kCamera.fullview * model, kSize, kSize);

@@ -8,6 +8,7 @@
 #include "Harness.h"
 #include "abinitio/BezierPatch.h"
 #include "abinitio/Camera.h"
+#include "kit/CoonsPatchScene.h"
 #include "probes/Patch.h"
 
 namespace abinitio::test {
@@ -15,11 +16,8 @@ namespace {
 
 using namespace patches;
 
-const Camera kCoonsCamera(kSize, kSize, vec3(-55, 0, 0), vec3(0, -.2f, -5), 30);
-const vec3 kRing[12] = {vec3(-1, -1, 0), vec3(-.33f, -1, .6f), vec3(.33f, -1, -.3f),
-                        vec3(1, -1, 0),  vec3(1, -.33f, .5f),  vec3(1, .33f, .5f),
-                        vec3(1, 1, 0),   vec3(.33f, 1, -.5f),  vec3(-.33f, 1, .3f),
-                        vec3(-1, 1, 0),  vec3(-1, .33f, -.4f), vec3(-1, -.33f, .4f)};
+using kit::coons_patch_scene::kRing;  // the demo's boundary ring and view
+const Camera kCoonsCamera = kit::coons_patch_scene::StartCamera(kSize, kSize);
 
 PROBE_TEST("coons-patch", CoonsPatchReachesItsBoundaryCurves) {
     Image image = Render("coons-patch", "", kSize, kSize, 1);

@@ -1,6 +1,6 @@
 // Probes of tess-curve (sec 19.4): the status counts L isoline segments as the resolution keys change
 // L; the curve's pixels lie on the CPU Bezier's projection, before and after a control point is
-// dragged. The demo's view and curve are repeated here.
+// dragged. The demo's view and curve are kit/TessScenes.h's.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -10,6 +10,7 @@
 #include "abinitio/Bezier.h"
 #include "abinitio/Camera.h"
 #include "abinitio/Widgets.h"
+#include "kit/TessScenes.h"
 #include "probes/Tess.h"
 
 namespace abinitio::test {
@@ -18,8 +19,9 @@ namespace {
 using namespace probes;
 
 constexpr int kCurveSize = 400;
-const Camera kCurveCamera(kCurveSize, kCurveSize, vec3(0, 0, 0), vec3(0, 0, -6), 30);
-const Bezier kCurve(vec3(-1.2f, -.6f, 0), vec3(-.6f, .9f, .3f), vec3(.7f, .8f, -.3f), vec3(1.1f, -.5f, 0));
+const Camera kCurveCamera = kit::tess_scenes::CurveCamera(kCurveSize, kCurveSize);
+const Bezier kCurve(kit::tess_scenes::kCurvePoints[0], kit::tess_scenes::kCurvePoints[1],
+                    kit::tess_scenes::kCurvePoints[2], kit::tess_scenes::kCurvePoints[3]);
 
 bool IsCurve(Rgb p) { return p.b > p.r + 60 && p.b > p.g + 40; }
 

@@ -1,6 +1,6 @@
 // Probes of tess-mesh (sec 19.7): the silhouette is the plain mesh's with zero displacement and grows
 // with it, and the back faces are lit in one pass (dark without the reversal). The demo's view is
-// repeated here.
+// kit/MeshScene.h's.
 //
 // Probes of tess-mesh (sec. 19.7) as the book describes it: the displacement follows the height map
 // (where the silhouette crosses a high feature of the map it bulges out, where it crosses the flat
@@ -17,6 +17,8 @@
 #include "abinitio/MeshBasics.h"
 #include "abinitio/MeshIO.h"
 #include "kit/DepthFromTexture.h"
+#include "kit/MeshScene.h"
+#include "kit/TessScenes.h"
 #include "probes/Patch.h"
 #include "probes/Pixels.h"
 
@@ -29,7 +31,7 @@ using namespace probes;
 // Not the clear colour: tight, since the cow's pale skin and the rims of its highlights come near it.
 bool NotCleared(Rgb p) { return !Near(p, 242, 242, 237, 3); }
 
-const Camera kCowCamera(kSize, kSize, vec3(15, 145, 0), vec3(0, 0, -5), 30);
+const Camera kCowCamera = kit::mesh_scene::StartCamera(kSize, kSize);
 
 // The cow as the demo places it (fitted into +/-1), projected.
 std::vector<bool> CowMask(bool *ok) {
@@ -91,8 +93,8 @@ namespace abinitio::test::maps {
 namespace {
 
 constexpr int kSize = 400;
-constexpr float kDisplacement = .06f;  // the demo's default (demos/ch19_tess_mesh.cpp)
-const Camera kCamera(kSize, kSize, vec3(15, 145, 0), vec3(0, 0, -5), 30);
+constexpr float kDisplacement = kit::tess_scenes::kMeshDisplacement;  // the demo's default
+const Camera kCamera = kit::mesh_scene::StartCamera(kSize, kSize);
 
 bool IsBackground(Rgb p) { return Near(p, 242, 242, 237, 12); }
 

@@ -1,6 +1,6 @@
 // Probes of tess-shapes (exercise of sec 19.2): the status counts 2 L^2 triangles as the level keys
 // change L; the cylinder's and torus's silhouettes are where densely sampled CPU copies of the
-// shader's functions project, and the torus has a hole. The demo's view is repeated here; the
+// shader's functions project, and the torus has a hole. The demo's view is kit/TessScenes.h's; the
 // silhouette test fails if it drifts.
 #include <algorithm>
 #include <cmath>
@@ -9,6 +9,7 @@
 
 #include "Harness.h"
 #include "abinitio/Camera.h"
+#include "kit/TessScenes.h"
 #include "probes/Tess.h"
 
 namespace abinitio::test {
@@ -17,7 +18,7 @@ namespace {
 using namespace probes;
 
 constexpr int kShapeSize = 256;
-const Camera kShapeCamera(kShapeSize, kShapeSize, vec3(25, 0, 0), vec3(0, 0, -6.8f), 30);
+const Camera kShapeCamera = kit::tess_scenes::ShapesCamera(kShapeSize, kShapeSize);
 
 // The shader's cylinder or torus at (u, v), repeated on the CPU.
 vec3 ShapePoint(bool torus, float u, float v) {

@@ -1,6 +1,6 @@
 // Probes of tess-sphere (sec 19.2): the status counts 2 L^2 triangles as the level keys change L; the
 // globe's silhouette is a circle of the radius the camera predicts and it is textured (ocean and land);
-// displacement raises the ground above the sphere. The demo's view is repeated here; the silhouette
+// displacement raises the ground above the sphere. The demo's view is kit/TessScenes.h's; the silhouette
 // test fails if it drifts.
 #include <algorithm>
 #include <cmath>
@@ -9,6 +9,7 @@
 
 #include "Harness.h"
 #include "abinitio/Camera.h"
+#include "kit/TessScenes.h"
 #include "probes/Tess.h"
 
 namespace abinitio::test {
@@ -17,7 +18,7 @@ namespace {
 using namespace probes;
 
 constexpr int kSphereSize = 256;
-const Camera kSphereCamera(kSphereSize, kSphereSize, vec3(0, 0, 0), vec3(0, 0, -5), 30);
+const Camera kSphereCamera = kit::tess_scenes::SphereCamera(kSphereSize, kSphereSize);
 
 PROBE_TEST("tess-sphere", SphereTriangleCountFollowsTheLevelKeys) {
     EXPECT_EQ(RunWithKeys("tess-sphere", "", 64).status, QuadStatus(48));

@@ -1,7 +1,7 @@
 // Probes of tess-terrain (sec 19.1 and its exercise): the triangles GL_PRIMITIVES_GENERATED counts
 // (shown in the demo's status) are 2 L^2 for level L as the keys change it; the terrain is displaced
 // (its flat variant covers exactly the projected quad, the default does not) and both are bump-mapped.
-// The demo's view is repeated here; the coverage test fails if it drifts.
+// The demo's view is kit/TessScenes.h's; the coverage test fails if it drifts.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -9,6 +9,7 @@
 
 #include "Harness.h"
 #include "abinitio/Camera.h"
+#include "kit/TessScenes.h"
 #include "probes/Tess.h"
 
 namespace abinitio::test {
@@ -17,7 +18,7 @@ namespace {
 using namespace probes;
 
 constexpr int kTerrainSize = 256;
-const Camera kTerrainCamera(kTerrainSize, kTerrainSize, vec3(-55, 0, 0), vec3(0, .1f, -4.8f), 30);
+const Camera kTerrainCamera = kit::tess_scenes::TerrainCamera(kTerrainSize, kTerrainSize);
 
 PROBE_TEST("tess-terrain", TerrainTriangleCountFollowsTheLevelKeys) {
     EXPECT_EQ(RunWithKeys("tess-terrain", "", 64).status, QuadStatus(32));

@@ -12,6 +12,7 @@
 
 #include "Harness.h"
 #include "abinitio/Camera.h"
+#include "kit/QuadInterpScene.h"
 #include "probes/Pixels.h"
 
 namespace abinitio::test {
@@ -66,7 +67,8 @@ PROBE_TEST("quad-interp", TwoTrianglesCreaseAlongTheDiagonalBilinearDoesNot) {
 namespace figures {
 
 constexpr int kSize = 400;
-const mat4 kPersp = Perspective(30, 1, .1f, 100), kView = Translate(0, 0, -7.5f);  // the demo's camera
+const Camera kCamera = kit::quad_interp_scene::StartCamera(kSize, kSize);  // the demo's camera
+const mat4 kPersp = kCamera.persp, kView = kCamera.modelview;
 
 // The two kinds of checker square: white (lit) and blue.
 bool IsBlue(Rgb p) { return p.b > p.r + 40; }

@@ -9,6 +9,7 @@
 #include "Harness.h"
 #include "abinitio/Camera.h"
 #include "kit/Torus.h"
+#include "kit/WireframeScene.h"
 #include "probes/Pixels.h"
 
 namespace abinitio::test {
@@ -30,8 +31,8 @@ PROBE_TEST("wireframe", LinesLieOnProjectedEdgesOverShadedInteriors) {
     // Every edge's midpoint, projected with the demo's camera, is on a line in the lines-only picture.
     std::vector<vec3> points, normals;
     std::vector<int3> triangles;
-    Torus(24, 12, 1, .4f, points, normals, triangles);
-    Camera camera(kSize, kSize, vec3(35, 20, 0), vec3(0, 0, -6), 30);
+    wireframe_scene::WireframeTorus(points, normals, triangles);
+    Camera camera = wireframe_scene::StartCamera(kSize, kSize);
     int onLine = 0, edges = 0;
     for (const int3 &t : triangles)
         for (auto [a, b] : {std::pair(t.i1, t.i2), std::pair(t.i2, t.i3), std::pair(t.i3, t.i1)}) {

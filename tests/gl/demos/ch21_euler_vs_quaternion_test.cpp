@@ -8,17 +8,15 @@
 #include "Harness.h"
 #include "abinitio/Camera.h"
 #include "abinitio/Quaternion.h"
+#include "kit/EulerVsQuaternionScene.h"
 
 namespace abinitio::test {
 namespace {
 
 constexpr int kSize = 400, kPanel = kSize / 2;
-const mat4 kPersp = Perspective(30, 1, .1f, 100);
-// The demo's views (demos/ch21_euler_vs_quaternion.cpp).
-const vec3 kAxis = normalize(vec3(1, 1, 1));
-const mat4 kOblique =
-    LookAt(vec3(.1f, .15f, 0) + 4.5f * normalize(vec3(-.3f, .9f, 2.2f)), vec3(.1f, .15f, 0));
-const mat4 kSide = LookAt(kAxis / std::sqrt(3.f) + 3.6f * normalize(vec3(1, 1, -2)), .25f * kAxis, kAxis);
+// The demo's views, perspective and Euler interpolation (kit/EulerVsQuaternionScene.h).
+using namespace kit::euler_vs_quaternion_scene;
+const mat4 kPersp = PanelPerspective(1);
 
 // Where p shows in the panel at (column, row), row 0 the top (Euler), column 0 the oblique view.
 vec2 InPanel(vec3 p, int column, int row) {
@@ -99,12 +97,12 @@ PROBE_TEST("euler-vs-quaternion", EulerVsQuaternionPanelsFillTheWindow) {
 
 PROBE_TEST("euler-vs-quaternion", EulerVsQuaternionTipsRideTheTwoInterpolations) {
     // time 1 is the middle (t = .5); times 0 and 2 the keys, where both agree
-    Quaternion qb(RotateY(90) * RotateZ(90));
+    Quaternion qb(EulerAt(1));
     for (double time : {0.0, 1.0, 2.0}) {
         float t = time == 0 ? 0.f : time == 1 ? .5f : 1.f;
         Image image = Render("euler-vs-quaternion", "", kSize, kSize, time);
         ASSERT_FALSE(image.Empty());
-        mat4 frames[2] = {RotateY(90 * t) * RotateZ(90 * t), Slerp(Quaternion(), qb, t).GetMatrix()};
+        mat4 frames[2] = {EulerAt(t), Slerp(Quaternion(), qb, t).GetMatrix()};
         for (int row = 0; row < 2; row++)
             for (int column = 0; column < 2; column++)
                 for (vec3 axis : {vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, 1)}) {
@@ -115,8 +113,7 @@ PROBE_TEST("euler-vs-quaternion", EulerVsQuaternionTipsRideTheTwoInterpolations)
     }
     // in the middle the Euler tips are far from where the slerp puts them
     vec3 x = Vec3(Slerp(Quaternion(), qb, .5f).GetMatrix() * vec4(1, 0, 0, 0));
-    EXPECT_GT(length(InPanel(x, 0, 0) - InPanel(Vec3(RotateY(45) * RotateZ(45) * vec4(1, 0, 0, 0)), 0, 0)),
-              15);
+    EXPECT_GT(length(InPanel(x, 0, 0) - InPanel(Vec3(EulerAt(.5f) * vec4(1, 0, 0, 0)), 0, 0)), 15);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "Harness.h"
 #include "abinitio/Camera.h"
+#include "kit/AnimateScene.h"
 #include "probes/Geometry.h"
 #include "probes/Pixels.h"
 
@@ -32,8 +33,8 @@ PROBE_TEST("animate", AnimateSquashAtContactStretchInFlight) {
     EXPECT_NEAR(Ratio(t), 1, .06) << "round at the top, where it is slowest";
     EXPECT_LT(Ratio(f), .92) << "no stretch in flight";
     EXPECT_GT(t.centre.y, c.centre.y + 100) << "the ball did not rise";
-    // Squashed, its bottom still rests on the floor (world y = -1 below its centre, x = 0 at time 0).
-    vec2 floor = Screen(vec3(0, -1, 0), Translate(0, -.2f, -6.5f));
+    // Squashed, its bottom still rests on the floor (world y = kFloor below its centre, x = 0 at time 0).
+    vec2 floor = Screen(vec3(0, kit::animate_scene::kFloor, 0), kit::animate_scene::kView);
     EXPECT_NEAR(c.y0, floor.y, 2.5);
 }
 
