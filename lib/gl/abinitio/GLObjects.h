@@ -43,42 +43,21 @@ private:
 };
 
 namespace detail {
-// One new name from a glGen* call (functions, not lambdas: the gl* names are loader pointers).
-inline GLuint NewBuffer() {
+// One new name from a glGen* function, read at the call (the gl* names are loader pointers).
+template <class GenNames>
+inline GLuint NewName(GenNames gen) {
     GLuint id = 0;
-    glGenBuffers(1, &id);
+    gen(1, &id);
     return id;
 }
-inline GLuint NewVertexArray() {
-    GLuint id = 0;
-    glGenVertexArrays(1, &id);
-    return id;
-}
-inline GLuint NewTexture() {
-    GLuint id = 0;
-    glGenTextures(1, &id);
-    return id;
-}
-inline GLuint NewFramebuffer() {
-    GLuint id = 0;
-    glGenFramebuffers(1, &id);
-    return id;
-}
-inline GLuint NewRenderbuffer() {
-    GLuint id = 0;
-    glGenRenderbuffers(1, &id);
-    return id;
-}
-inline GLuint NewQuery() {
-    GLuint id = 0;
-    glGenQueries(1, &id);
-    return id;
-}
-inline GLuint NewSampler() {
-    GLuint id = 0;
-    glGenSamplers(1, &id);
-    return id;
-}
+// Each handle type's Creator (functions, not lambdas, so that they can be template arguments).
+inline GLuint NewBuffer() { return NewName(glGenBuffers); }
+inline GLuint NewVertexArray() { return NewName(glGenVertexArrays); }
+inline GLuint NewTexture() { return NewName(glGenTextures); }
+inline GLuint NewFramebuffer() { return NewName(glGenFramebuffers); }
+inline GLuint NewRenderbuffer() { return NewName(glGenRenderbuffers); }
+inline GLuint NewQuery() { return NewName(glGenQueries); }
+inline GLuint NewSampler() { return NewName(glGenSamplers); }
 // An empty program object, to attach shaders to (LinkProgramViaCode makes whole ones).
 inline GLuint NewProgram() { return glCreateProgram(); }
 
