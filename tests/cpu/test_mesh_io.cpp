@@ -17,6 +17,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "TempDir.h"
 #include "abinitio/MeshBasics.h"
 #include "abinitio/MeshIO.h"
 #include "abinitio/MeshTopology.h"
@@ -44,26 +45,7 @@ std::string SharedAssets() {
                     "/../shared/assets "                       \
                     "(the real-mesh checks need the team's shared folder)"
 
-// A fresh temporary folder for one test, removed at the end.
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        path = fs::temp_directory_path() / ("abinitio_mesh_io_" + std::to_string(getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    // Writes bytes to name inside the folder and returns its full path.
-    std::string Write(const std::string &name, const std::string &bytes) const {
-        std::string file = (path / name).string();
-        std::ofstream(file, std::ios::binary) << bytes;
-        return file;
-    }
-};
+using abinitio::test::TempDir;  // TempDir.h
 
 // The 4 points and 4 outward triangles of a tetrahedron.
 void Tetrahedron(std::vector<vec3> &points, std::vector<int3> &triangles) {

@@ -14,6 +14,7 @@
 #include <random>
 #include <string>
 
+#include "TempDir.h"
 #include "abinitio/MeshIO.h"
 #include "abinitio/MeshTopology.h"
 #include "abinitio/ObjReader.h"
@@ -24,26 +25,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A fresh temporary folder for one test, removed at the end.
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        path = fs::temp_directory_path() / ("abinitio_mesh_readers_" + std::to_string(getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    // Writes bytes to name inside the folder and returns its full path.
-    std::string Write(const std::string &name, const std::string &bytes) const {
-        std::string file = (path / name).string();
-        std::ofstream(file, std::ios::binary) << bytes;
-        return file;
-    }
-};
+using abinitio::test::TempDir;  // TempDir.h
 
 // Text with the 16 readable bytes after it that the parsers may look at (as the readers' buffers have).
 std::string Padded(const std::string &text) { return text + std::string(16, '\0'); }
