@@ -4,6 +4,8 @@
 # warns about fails here. Nothing is run; ./test.sh runs the tests on the gcc build.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
+# ccache keys on paths relative to the checkout, so a fresh clone (as CI makes) reuses the objects.
+export CCACHE_BASEDIR="$ROOT" CCACHE_NOHASHDIR=1
 source "$ROOT/scripts/install-missing.sh"
 install_missing clang
 BUILD="${ABINITIO_CLANG_BUILD_DIR:-$ROOT/build-clang}"
