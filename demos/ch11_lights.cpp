@@ -128,8 +128,8 @@ public:
     // The camera's aspect and arcball, and the magnifier sized to about a third of the window.
     void Resize(int width, int height) override {
         camera.Resize(width, height);
-        int block = 8, side = std::max(block, (std::min(width, height) * 3 / 8) / block * block);
-        magnifier.blockSize = block;
+        int side = MagnifierSide(width, height);
+        magnifier.blockSize = kMagnifierBlock;
         magnifier.displaySize = int2(side, side);
         // On the face's lit right cheek edge, where the silhouette's stair steps show: the face spans
         // +/-1.3 wide 9 units away, about .17 of the height right of the centre.

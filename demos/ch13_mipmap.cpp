@@ -13,6 +13,7 @@
 #include "abinitio/ImageOps.h"
 #include "abinitio/Text.h"
 #include "abinitio/Texture.h"
+#include "kit/MipmapScene.h"
 
 using namespace abinitio;
 
@@ -38,7 +39,7 @@ const char *floorPixelShader = R"(
     void main() { pColor = vec4(texture(textureImage, vUv).rgb, 1); }
 )";
 
-const vec3 kSky(.45f, .6f, .8f);
+using kit::mipmap_scene::kSky;
 
 class Mipmap : public Demo {
 public:

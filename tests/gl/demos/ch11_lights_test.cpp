@@ -196,8 +196,10 @@ PROBE_TEST("lights", LightsNormalsVariantDrawsArrows) {
     EXPECT_TRUE(any(275, 180, 305, 220)) << "no arrow right of the face";
 }
 
-// The demo's magnifier at 400x400: 144-pixel display at (10, 10), 8-pixel blocks (18 x 18 pixels).
-constexpr int kMagCorner = 10, kMagBlock = 8, kMagBlocks = 18;
+// The demo's magnifier at 400x400 (kit/LightsScene.h): a 144-pixel display at (10, 10), the
+// Magnifier's corner, of 8-pixel blocks (18 x 18 pixels).
+constexpr int kMagCorner = 10, kMagBlock = kMagnifierBlock;
+const int kMagBlocks = MagnifierSide(kSize, kSize) / kMagBlock;
 
 PROBE_TEST("lights", LightsMagnifierShowsBlocks) {
     Image image = Render("lights", "magnifier", kSize, kSize, 1);

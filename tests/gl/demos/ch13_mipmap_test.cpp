@@ -5,12 +5,14 @@
 #include <cmath>
 
 #include "../Harness.h"
+#include "kit/MipmapScene.h"
+#include "probes/Geometry.h"
 
 namespace abinitio::test {
 namespace {
 
-// The demo's sky.
-const Rgb kSky{115, 153, 204};
+// The demo's sky (kit/MipmapScene.h).
+const Rgb kSky = probes::ToRgb(kit::mipmap_scene::kSky);  // (115, 153, 204)
 
 // Mean and standard deviation of grey levels in rows y1..y2 of columns x1..x2.
 void Stats(const Image &image, int x1, int x2, int y1, int y2, double &mean, double &sd) {
