@@ -19,6 +19,7 @@
 #include "abinitio/Texture.h"
 #include "kit/ArcballArc.h"
 #include "kit/ArcballScene.h"
+#include "kit/ViewPerspective.h"
 
 using namespace abinitio;
 using namespace abinitio::kit;
@@ -45,7 +46,7 @@ public:
     // The ball stays centred on the window, its radius a fixed fraction of the smaller side.
     void Resize(int width, int height) override {
         arcball.SetCenter(vec2(width / 2.f, height / 2.f), kBallFraction * std::min(width, height));
-        persp = Perspective(30, float(width) / height, .1f, 100);
+        persp = kit::ViewPerspective(float(width) / height);
     }
     void Display(double) override {
         glClearColor(background.x, background.y, background.z, 1);

@@ -22,6 +22,7 @@
 #include "kit/ArcballArc.h"
 #include "kit/ArcballMeshesScene.h"
 #include "kit/Shapes.h"
+#include "kit/ViewPerspective.h"
 
 using namespace abinitio;
 using namespace abinitio::kit;
@@ -54,7 +55,7 @@ public:
         Reset();
         return true;
     }
-    void Resize(int width, int height) override { persp = Perspective(30, float(width) / height, .1f, 100); }
+    void Resize(int width, int height) override { persp = kit::ViewPerspective(float(width) / height); }
     void Display(double) override {
         glClearColor(background.x, background.y, background.z, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

@@ -36,7 +36,7 @@ public:
         qb = Quaternion(EulerAt(1));
         return true;
     }
-    void Resize(int width, int height) override { persp = PanelPerspective(float(width) / height); }
+    void Resize(int width, int height) override { persp = kit::ViewPerspective(float(width) / height); }
     // Space pauses the interpolation: the picture then holds still.
     bool Animating() const override { return !paused; }
     void Display(double time) override {

@@ -15,6 +15,7 @@
 #include "abinitio/Text.h"
 #include "kit/AnimateScene.h"
 #include "kit/Shapes.h"
+#include "kit/ViewPerspective.h"
 
 using namespace abinitio;
 using namespace abinitio::kit;
@@ -41,7 +42,7 @@ public:
         this->floor.style.faceted = true;
         return true;
     }
-    void Resize(int width, int height) override { persp = Perspective(30, float(width) / height, .1f, 100); }
+    void Resize(int width, int height) override { persp = kit::ViewPerspective(float(width) / height); }
     void Display(double time) override {
         glClearColor(background.x, background.y, background.z, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

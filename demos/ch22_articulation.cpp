@@ -25,6 +25,7 @@
 #include "kit/ArcballArc.h"
 #include "kit/ArticulationLamp.h"
 #include "kit/Shapes.h"
+#include "kit/ViewPerspective.h"
 
 using namespace abinitio;
 using namespace abinitio::kit;
@@ -56,7 +57,7 @@ public:
         Reset();
         return true;
     }
-    void Resize(int width, int height) override { persp = Perspective(30, float(width) / height, .1f, 100); }
+    void Resize(int width, int height) override { persp = kit::ViewPerspective(float(width) / height); }
     // Only the wave variant swings its joints with time.
     bool Animating() const override { return VariantIs("wave"); }
     void Display(double time) override {

@@ -22,6 +22,7 @@
 #include "abinitio/Text.h"
 #include "abinitio/Texture.h"
 #include "kit/KeyframesKeys.h"
+#include "kit/ViewPerspective.h"
 
 using namespace abinitio;
 
@@ -54,7 +55,7 @@ public:
         if (!cow.Read(path, &error)) return Fail(error);
         return true;
     }
-    void Resize(int width, int height) override { persp = Perspective(30, float(width) / height, .1f, 100); }
+    void Resize(int width, int height) override { persp = kit::ViewPerspective(float(width) / height); }
     // Space pauses the playback: the picture then holds still.
     bool Animating() const override { return !paused; }
     void Display(double time) override {

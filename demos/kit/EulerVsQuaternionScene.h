@@ -1,10 +1,11 @@
-// EulerVsQuaternionScene.h: euler-vs-quaternion's two views, its perspective and the Euler
-// interpolation (sec 21.4, figures 21-1 and 21-10) in one place, so its probes find each axis tip
-// where the demo draws it.
+// EulerVsQuaternionScene.h: euler-vs-quaternion's two views (seen through kit/ViewPerspective.h)
+// and the Euler interpolation (sec 21.4, figures 21-1 and 21-10) in one place, so its probes find each axis
+// tip where the demo draws it.
 #pragma once
 #include <cmath>
 
 #include "abinitio/VecMat.h"
+#include "kit/ViewPerspective.h"
 
 namespace abinitio::kit::euler_vs_quaternion_scene {
 
@@ -18,9 +19,6 @@ inline const mat4 kOblique =
 // The side view's eye is in the circle's plane, or perspective would open the line into an ellipse.
 inline const mat4 kSide =
     LookAt(kAxis / std::sqrt(3.f) + 3.6f * normalize(vec3(1, 1, -2)), .25f * kAxis, kAxis);
-
-// Each panel's perspective for its aspect ratio (width / height).
-inline mat4 PanelPerspective(float aspect) { return Perspective(30, aspect, .1f, 100); }
 
 // Linear Euler angles: s of the way to 90 about z, then s of the way to 90 about y.
 inline mat4 EulerAt(float s) { return RotateY(90 * s) * RotateZ(90 * s); }

@@ -14,9 +14,9 @@ namespace abinitio::test {
 namespace {
 
 constexpr int kSize = 400, kPanel = kSize / 2;
-// The demo's views, perspective and Euler interpolation (kit/EulerVsQuaternionScene.h).
+// The demo's views and Euler interpolation (kit/EulerVsQuaternionScene.h) and perspective.
 using namespace kit::euler_vs_quaternion_scene;
-const mat4 kPersp = PanelPerspective(1);
+const mat4 kPersp = kit::ViewPerspective(1);
 
 // Where p shows in the panel at (column, row), row 0 the top (Euler), column 0 the oblique view.
 vec2 InPanel(vec3 p, int column, int row) {

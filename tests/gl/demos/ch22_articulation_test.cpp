@@ -68,7 +68,7 @@ PROBE_TEST("articulation", ArticulationChildDoesNotMoveParent) {
 // The book's interaction: parts picked by the mouse.
 namespace picking {
 
-const mat4 kPersp = Perspective(30, 1, .1f, 100);  // the demo's, for the Mover
+const mat4 kPersp = kit::ViewPerspective(1);  // the demo's, for the Mover
 // The lamp's parts at the start pose, from the demo's lengths and angles (kit/ArticulationLamp.h).
 const mat4 kLowerArm = kBasePlace * Translate(0, kBaseHeight, 0) * RotateZ(kStartAngles.x);
 const mat4 kUpperArm = kLowerArm * Translate(0, kLower, 0) * RotateZ(kStartAngles.y);

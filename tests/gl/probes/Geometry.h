@@ -6,16 +6,17 @@
 
 #include "Harness.h"
 #include "abinitio/Camera.h"
+#include "kit/ViewPerspective.h"
 
 namespace abinitio::test::probes {
 
 // Window position (pixels, y up) of a clip-space point in a w x h window.
 inline vec2 ToPixels(vec2 ndc, int w, int h) { return {(ndc.x + 1) / 2 * w, (ndc.y + 1) / 2 * h}; }
 
-// Where a 30-degree perspective (near .1, far 100, as the ch21 and ch22 demos make it) after the view
-// puts p, in a size x size window.
+// Where the ch21 and ch22 demos' perspective (kit/ViewPerspective.h) after the view puts p, in a
+// size x size window.
 inline vec2 ViewPixel(vec3 p, const mat4 &view, int size) {
-    return ScreenPoint(p, Perspective(30, 1, .1f, 100) * view, size, size);
+    return ScreenPoint(p, kit::ViewPerspective(1) * view, size, size);
 }
 
 // The pixel whose area holds the window position p.
