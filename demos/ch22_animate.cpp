@@ -13,7 +13,9 @@
 #include "abinitio/Draw.h"
 #include "abinitio/Mesh.h"
 #include "abinitio/Text.h"
+#include "kit/AnimateScene.h"
 #include "kit/Shapes.h"
+#include "kit/ViewPerspective.h"
 
 using namespace abinitio;
 using namespace abinitio::kit;
@@ -21,7 +23,8 @@ using namespace abinitio::kit;
 namespace {
 
 const vec3 background(.55f, .68f, .82f);
-constexpr float kRadius = .35f, kFloor = -1.f, kHeight = 1.6f;
+using kit::animate_scene::kFloor;
+constexpr float kRadius = .35f, kHeight = 1.6f;
 constexpr float kContact = .1f;   // fraction of the bounce on either side of contact that squashes
 constexpr float kSquash = .35f;   // the y scale loses this much at contact
 constexpr float kStretch = .25f;  // the y scale gains this much at top speed
@@ -39,7 +42,7 @@ public:
         this->floor.style.faceted = true;
         return true;
     }
-    void Resize(int width, int height) override { persp = Perspective(30, float(width) / height, .1f, 100); }
+    void Resize(int width, int height) override { persp = kit::ViewPerspective(float(width) / height); }
     void Display(double time) override {
         glClearColor(background.x, background.y, background.z, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -62,7 +65,7 @@ public:
 
 private:
     Mesh ball, floor;
-    mat4 view = Translate(0, -.2f, -6.5f), persp;
+    mat4 view = kit::animate_scene::kView, persp;
 
     bool Rigid() const { return VariantIs("rigid"); }
     // The ball's matrix at time s: position on its arc, then the squash or stretch about its centre.
