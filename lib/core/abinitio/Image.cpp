@@ -1,7 +1,10 @@
 #include "abinitio/Image.h"
 
+// The web build (web/) has no libjpeg or libpng: stb reads its (trusted, bundled) PNG and JPEG.
+#ifndef ABINITIO_STB_IMAGES_ONLY
 #include <jpeglib.h>
 #include <png.h>
+#endif
 #include <stb_image.h>
 #include <stb_image_write.h>
 
@@ -64,6 +67,7 @@ std::string SizeProblem(long long w, long long h) {
     return "";
 }
 
+#ifndef ABINITIO_STB_IMAGES_ONLY
 // libjpeg's error manager, which jumps back to the decoder (libjpeg's own exits the program) with
 // the message in words; warnings (corrupt or missing data that libjpeg would paper over) count as
 // errors too, so a damaged file is refused rather than shown half grey.
@@ -188,6 +192,8 @@ bool DecodePng(const std::string &bytes, Image &image, std::string &why) {
     return true;
 }
 
+#endif  // ABINITIO_STB_IMAGES_ONLY
+
 // Whether stb would take bytes for a JPEG: it skips any run of 0xFF fill bytes before the start
 // marker 0xD8, so "FF FF D8" is one for stb (though not for libjpeg, which says so in words).
 bool LooksLikeJpeg(const std::string &bytes) {
@@ -252,6 +258,7 @@ bool ReadImage(const std::string &path, Image &image, std::string *error) {
     bool ok = false;
     if (bytes.empty()) {
         why = "the file is empty";
+#ifndef ABINITIO_STB_IMAGES_ONLY
     } else if (LooksLikeJpeg(bytes)) {
         Image decoded;
         ok = DecodeJpeg(bytes, decoded, why);
@@ -260,6 +267,7 @@ bool ReadImage(const std::string &path, Image &image, std::string *error) {
         Image decoded;
         ok = DecodePng(bytes, decoded, why);
         if (ok) image = std::move(decoded);
+#endif
     } else {
         ok = DecodeWithStb(bytes, image, why);
     }

@@ -1,7 +1,9 @@
 #include "abinitio/GLXtras.h"
 
 #include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <set>
 #include <sstream>
@@ -11,6 +13,7 @@
 
 #include "abinitio/ContextResources.h"
 #include "abinitio/FileCheck.h"
+#include "abinitio/ShaderES.h"
 
 namespace abinitio {
 
@@ -83,12 +86,78 @@ std::string AnnotateLog(const std::string &log, const std::string &source) {
     return out.str();
 }
 
+// Whether the current context is OpenGL ES (WebGL2 in the browser build): its shaders are rewritten.
+bool ContextIsES() {
+    const GLubyte *version = glGetString(GL_VERSION);
+    return version && std::strncmp(reinterpret_cast<const char *>(version), "OpenGL ES", 9) == 0;
+}
+
+// The uniforms' initial values that each ES shader had to give up, by shader, set once it is linked.
+std::map<GLuint, std::vector<UniformDefault>> &ESDefaults() {
+    static std::map<GLuint, std::vector<UniformDefault>> defaults;
+    return defaults;
+}
+
+// Sets in program the initial values its ES shaders' uniforms were declared with.
+void SetESDefaults(GLuint program, std::initializer_list<GLuint> shaders) {
+    GLint previous = 0;
+    bool any = false;
+    for (GLuint s : shaders) {
+        auto found = ESDefaults().find(s);
+        if (!s || found == ESDefaults().end()) continue;
+        if (!any) glGetIntegerv(GL_CURRENT_PROGRAM, &previous), glUseProgram(program), any = true;
+        for (const UniformDefault &d : found->second) {
+            GLint l = glGetUniformLocation(program, d.name.c_str());
+            if (l < 0) continue;
+            const std::vector<float> &v = d.values;
+            std::vector<GLint> iv(v.begin(), v.end());
+            char kind = d.type[0];
+            if (d.type.compare(0, 3, "mat") == 0) {
+                int side = d.type[3] - '0';
+                if (side == 2) glUniformMatrix2fv(l, 1, GL_FALSE, v.data());
+                if (side == 3) glUniformMatrix3fv(l, 1, GL_FALSE, v.data());
+                if (side == 4) glUniformMatrix4fv(l, 1, GL_FALSE, v.data());
+            } else if (kind == 'f' || kind == 'v') {
+                if (v.size() == 1) glUniform1fv(l, 1, v.data());
+                if (v.size() == 2) glUniform2fv(l, 1, v.data());
+                if (v.size() == 3) glUniform3fv(l, 1, v.data());
+                if (v.size() == 4) glUniform4fv(l, 1, v.data());
+            } else if (d.type == "uint") {
+                glUniform1ui(l, GLuint(v[0]));
+            } else {  // int, bool, ivecN, bvecN
+                if (v.size() == 1) glUniform1iv(l, 1, iv.data());
+                if (v.size() == 2) glUniform2iv(l, 1, iv.data());
+                if (v.size() == 3) glUniform3iv(l, 1, iv.data());
+                if (v.size() == 4) glUniform4iv(l, 1, iv.data());
+            }
+        }
+    }
+    if (any) glUseProgram(GLuint(previous));
+}
+
 GLuint Compile(const char *code, GLint type, const std::string &origin) {
     if (!code) {
         Report(std::string("no code given for the ") + StageName(type));
         return 0;
     }
+    bool es = ContextIsES();
     GLuint shader = glCreateShader(type);
+    if (!shader) {
+        Report(std::string("cannot make a ") + StageName(type) + origin +
+               (es ? " (OpenGL ES 3.0 / WebGL2 has no such stage)" : ""));
+        return 0;
+    }
+    ESShader rewritten;
+    if (es) {  // the desktop text as ES 3.0 (#version 300 es), written once for both
+        rewritten = ShaderToES(code, type == GL_VERTEX_SHADER     ? ShaderStage::Vertex
+                                     : type == GL_FRAGMENT_SHADER ? ShaderStage::Fragment
+                                                                  : ShaderStage::Other);
+        if (!rewritten.error.empty()) Report(std::string(StageName(type)) + origin + ": " + rewritten.error);
+        code = rewritten.code.c_str();
+        ESDefaults()[shader] = rewritten.defaults;
+    } else {
+        ESDefaults().erase(shader);
+    }
     glShaderSource(shader, 1, &code, nullptr);
     glCompileShader(shader);
     GLint ok = GL_FALSE;
@@ -137,6 +206,7 @@ GLuint LinkProgram(GLuint vs, GLuint tcs, GLuint tes, GLuint gs, GLuint ps) {
         if (s) glDetachShader(program, s);
     GLint ok = GL_FALSE;
     glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (ok) SetESDefaults(program, {vs, tcs, tes, gs, ps});
     if (ok) return program;
     GLint length = 0;
     glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
