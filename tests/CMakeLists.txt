@@ -65,3 +65,13 @@ gtest_discover_tests(book_programs_tests TEST_PREFIX "book." DISCOVERY_TIMEOUT 6
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/book_programs_labels.cmake
      "set_tests_properties(\${book_programs_tests_TESTS} PROPERTIES LABELS \"book;window\")\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/book_programs_labels.cmake)
+
+# The browser build (label web): each demo page of the site that ./web.sh builds, in headless
+# Chromium, against `abinitio render`; skipped (with the reason) without the site or chromium.
+set(ABINITIO_WEB_SITE "${CMAKE_SOURCE_DIR}/build-web/site" CACHE PATH "the site ./web.sh builds, for the web test")
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME web.pages COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/web/web_test.py
+           --site ${ABINITIO_WEB_SITE} --tool $<TARGET_FILE:abinitio> --out ${CMAKE_BINARY_DIR}/test-output/web)
+  set_tests_properties(web.pages PROPERTIES LABELS web SKIP_RETURN_CODE 77 TIMEOUT 1500)
+endif()

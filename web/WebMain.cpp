@@ -45,7 +45,8 @@ WebApp *app = nullptr;
 // is tessellation shaders and chapter 20 geometry shaders; neither stage is in WebGL2.
 std::string WebUnsupported(const DemoInfo &info) {
     if (info.profile == Profile::Compatibility)
-        return "it needs OpenGL's compatibility profile (the fixed-function pipeline), which WebGL2 does not have";
+        return "it needs OpenGL's compatibility profile (the fixed-function pipeline), which WebGL2 does not "
+               "have";
     if (info.chapter == 19) return "tessellation shaders are not in WebGL2";
     if (info.chapter == 20) return "geometry shaders are not in WebGL2";
     return "";
@@ -53,11 +54,11 @@ std::string WebUnsupported(const DemoInfo &info) {
 
 // The page's text below the canvas: the demo's help (keys, variants) or why it does not run.
 void ShowInPage(const std::string &id, const std::string &text, bool failed) {
-    EM_ASM(
-        {
-            if (typeof abinitioShow === 'function') abinitioShow(UTF8ToString($0), UTF8ToString($1), $2);
-        },
-        id.c_str(), text.c_str(), failed ? 1 : 0);
+    // (clang-format would split JavaScript's ===)
+    // clang-format off
+    EM_ASM({ if (typeof abinitioShow === 'function') abinitioShow(UTF8ToString($0), UTF8ToString($1), $2); },
+           id.c_str(), text.c_str(), failed ? 1 : 0);
+    // clang-format on
 }
 
 // The help the H key shows (as the window's, with the browser's app keys).
@@ -79,7 +80,8 @@ void StartDemo(size_t index, const std::string &variant) {
     glfwGetFramebufferSize(app->window, &fw, &fh);
     std::string error;
     app->failure.clear();
-    if (!app->runner.Start(info, variant, fw, fh, &error)) app->failure = info.id + " could not start: " + error;
+    if (!app->runner.Start(info, variant, fw, fh, &error))
+        app->failure = info.id + " could not start: " + error;
     if (!app->clock.IsFixed()) app->clock.Reset();
     ShowInPage(info.id, app->failure.empty() ? HelpText(info) : app->failure, !app->failure.empty());
     if (!app->failure.empty()) std::fprintf(stderr, "abinitio: %s\n", app->failure.c_str());
@@ -123,8 +125,8 @@ void HandleKey(int key, int mods) {
 }
 
 void OnKey(GLFWwindow *, int key, int, int action, int mods) {
-    if (action == GLFW_PRESS || (action == GLFW_REPEAT && key != GLFW_KEY_H && key != GLFW_KEY_PAGE_DOWN &&
-                                 key != GLFW_KEY_PAGE_UP))
+    if (action == GLFW_PRESS ||
+        (action == GLFW_REPEAT && key != GLFW_KEY_H && key != GLFW_KEY_PAGE_DOWN && key != GLFW_KEY_PAGE_UP))
         HandleKey(key, mods);
 }
 
@@ -189,7 +191,8 @@ void Frame() {
 }
 
 int Usage(const std::string &why) {
-    std::fprintf(stderr, "abinitio (web): %s\nusage: ID [--variant V] [--time T] [--events SCRIPT] [--size WxH]\n",
+    std::fprintf(stderr,
+                 "abinitio (web): %s\nusage: ID [--variant V] [--time T] [--events SCRIPT] [--size WxH]\n",
                  why.c_str());
     return 2;
 }
@@ -207,9 +210,10 @@ int main(int argc, char **argv) {
     if (argc == 2 && std::string(argv[1]) == "--list") {  // for web.sh's pages: what runs here, and why not
         for (const DemoInfo &d : Demos()) {
             std::string variants;
-            for (const Variant &v : d.variants) variants += (variants.empty() ? "" : "|") + v.name + "=" + v.description;
-            std::printf("%s\t%d\t%s\t%s\t%s\t%s\n", d.id.c_str(), d.chapter, d.section.c_str(), d.title.c_str(),
-                        variants.c_str(), WebUnsupported(d).c_str());
+            for (const Variant &v : d.variants)
+                variants += (variants.empty() ? "" : "|") + v.name + "=" + v.description;
+            std::printf("%s\t%d\t%s\t%s\t%s\t%s\n", d.id.c_str(), d.chapter, d.section.c_str(),
+                        d.title.c_str(), variants.c_str(), WebUnsupported(d).c_str());
         }
         return 0;
     }

@@ -33,28 +33,31 @@ TEST(ShaderES, TextWithoutVersionGetsOne) {
 }
 
 TEST(ShaderES, NoLocationOnVaryingsOnly) {
-    const char *vs = "#version 410 core\nlayout(location = 0) in vec3 point;\nlayout (location=1) out vec2 uv;\n"
-                     "layout(location = 2) flat out int id;\n";
+    const char *vs =
+        "#version 410 core\nlayout(location = 0) in vec3 point;\nlayout (location=1) out vec2 uv;\n"
+        "layout(location = 2) flat out int id;\n";
     std::string body = Body(ShaderToES(vs, ShaderStage::Vertex));
     EXPECT_NE(body.find("layout(location = 0) in vec3 point;"), std::string::npos) << body;  // an attribute
     EXPECT_EQ(body.find("location=1"), std::string::npos) << body;
     EXPECT_EQ(body.find("location = 2"), std::string::npos) << body;
     EXPECT_NE(body.find("flat out int id;"), std::string::npos) << body;
-    const char *fs = "#version 410 core\nlayout(location = 1) in vec2 uv;\nlayout(location = 0) out vec4 color;\n";
+    const char *fs =
+        "#version 410 core\nlayout(location = 1) in vec2 uv;\nlayout(location = 0) out vec4 color;\n";
     body = Body(ShaderToES(fs, ShaderStage::Fragment));
     EXPECT_EQ(body.find("location = 1"), std::string::npos) << body;
     EXPECT_NE(body.find("layout(location = 0) out vec4 color;"), std::string::npos) << body;  // an output
 }
 
 TEST(ShaderES, UniformInitializersBecomeDefaults) {
-    const char *fs = "#version 410 core\n"
-                     "uniform vec3 lightVec = vec3(1, .5, -1);   // a comment, = 3\n"
-                     "uniform bool colorful = true, lit;\n"
-                     "uniform float tileSize = 4, uvOffset = 0;\n"
-                     "uniform mat4 textureTransform = mat4(1);\n"
-                     "uniform vec3 faceColor = vec3(1);\n"
-                     "uniform sampler2D t;\n"
-                     "uniform Block { vec4 x; } b;\n";
+    const char *fs =
+        "#version 410 core\n"
+        "uniform vec3 lightVec = vec3(1, .5, -1);   // a comment, = 3\n"
+        "uniform bool colorful = true, lit;\n"
+        "uniform float tileSize = 4, uvOffset = 0;\n"
+        "uniform mat4 textureTransform = mat4(1);\n"
+        "uniform vec3 faceColor = vec3(1);\n"
+        "uniform sampler2D t;\n"
+        "uniform Block { vec4 x; } b;\n";
     ESShader es = ShaderToES(fs, ShaderStage::Fragment);
     EXPECT_TRUE(es.error.empty()) << es.error;
     std::string body = Body(es);
@@ -71,7 +74,7 @@ TEST(ShaderES, UniformInitializersBecomeDefaults) {
     EXPECT_EQ(es.defaults[3].values, std::vector<float>{0});
     std::vector<float> identity(16, 0.f);
     for (int i = 0; i < 4; i++) identity[size_t(i * 5)] = 1;
-    EXPECT_EQ(es.defaults[4].values, identity);  // mat4(1): the diagonal
+    EXPECT_EQ(es.defaults[4].values, identity);                       // mat4(1): the diagonal
     EXPECT_EQ(es.defaults[5].values, (std::vector<float>{1, 1, 1}));  // vec3(1): splat
     // the lines after #version are kept, one for one, so a compile error's line is easy to find
     EXPECT_EQ(std::count(body.begin(), body.end(), '\n'), 7);
@@ -84,18 +87,20 @@ TEST(ShaderES, InitializerThatIsNotALiteralIsAnError) {
 }
 
 TEST(ShaderES, IntegerLiteralsInFloatContextBecomeFloats) {
-    const char *vs = "#version 410 core\n"
-                     "uniform vec2 viewport; uniform int mode; const int N = 3; float a[3];\n"
-                     "void main() {\n"
-                     "    vec2 p = 2 * viewport / 4 - 1;\n"
-                     "    for (int i = 0; i < N - 1; i++) a[i + 1] = max(0, p.x);\n"
-                     "    ivec2 q = ivec2(3, 4); int k = 2;\n"
-                     "    if (mode == 1 || k % 2 == 0 || q.x > 2 || int(p.x) * 2 > 3) p = vec2(0);\n"
-                     "    vec4 t = texelFetch(s, q, 0) + vec4(1.5, 1e3, 2u, 7);\n"
-                     "}\n";
+    const char *vs =
+        "#version 410 core\n"
+        "uniform vec2 viewport; uniform int mode; const int N = 3; float a[3];\n"
+        "void main() {\n"
+        "    vec2 p = 2 * viewport / 4 - 1;\n"
+        "    for (int i = 0; i < N - 1; i++) a[i + 1] = max(0, p.x);\n"
+        "    ivec2 q = ivec2(3, 4); int k = 2;\n"
+        "    if (mode == 1 || k % 2 == 0 || q.x > 2 || int(p.x) * 2 > 3) p = vec2(0);\n"
+        "    vec4 t = texelFetch(s, q, 0) + vec4(1.5, 1e3, 2u, 7);\n"
+        "}\n";
     std::string body = Body(ShaderToES(vs, ShaderStage::Vertex));
     EXPECT_NE(body.find("vec2 p = 2.0 * viewport / 4.0 - 1.0;"), std::string::npos) << body;
-    EXPECT_NE(body.find("for (int i = 0; i < N - 1; i++) a[i + 1] = max(0.0, p.x);"), std::string::npos) << body;
+    EXPECT_NE(body.find("for (int i = 0; i < N - 1; i++) a[i + 1] = max(0.0, p.x);"), std::string::npos)
+        << body;
     EXPECT_NE(body.find("const int N = 3; float a[3];"), std::string::npos) << body;
     EXPECT_NE(body.find("ivec2 q = ivec2(3, 4); int k = 2;"), std::string::npos) << body;
     EXPECT_NE(body.find("if (mode == 1 || k % 2 == 0 || q.x > 2 || int(p.x) * 2 > 3) p = vec2(0.0);"),
@@ -105,8 +110,8 @@ TEST(ShaderES, IntegerLiteralsInFloatContextBecomeFloats) {
 }
 
 TEST(ShaderES, NoperspectiveGoesAndPreprocessorLinesStay) {
-    std::string body = Body(ShaderToES("#version 410 core\n#define N 4\nnoperspective out vec2 uv;\n",
-                                       ShaderStage::Vertex));
+    std::string body =
+        Body(ShaderToES("#version 410 core\n#define N 4\nnoperspective out vec2 uv;\n", ShaderStage::Vertex));
     EXPECT_NE(body.find("#define N 4\n"), std::string::npos) << body;
     EXPECT_EQ(body.find("noperspective"), std::string::npos) << body;
     EXPECT_NE(body.find(" out vec2 uv;"), std::string::npos) << body;
@@ -118,4 +123,25 @@ TEST(ShaderES, ComponentCounts) {
     EXPECT_EQ(ComponentCount("ivec3"), 3);
     EXPECT_EQ(ComponentCount("mat3"), 9);
     EXPECT_EQ(ComponentCount("sampler2D"), 0);
+}
+
+TEST(ShaderES, IntegerGroupsStayIntegers) {
+    std::string body =
+        Body(ShaderToES("#version 410 core\nvoid main() {\n"
+                        "    vec2 p = vec2((gl_VertexID & 1) * 4 - 1, (gl_VertexID & 2) * 2 - 1);\n"
+                        "    vec2 q = (p + 1) * 2;\n}\n",
+                        ShaderStage::Vertex));
+    EXPECT_NE(body.find("vec2((gl_VertexID & 1) * 4 - 1, (gl_VertexID & 2) * 2 - 1);"), std::string::npos)
+        << body;
+    EXPECT_NE(body.find("vec2 q = (p + 1.0) * 2.0;"), std::string::npos) << body;
+}
+
+TEST(ShaderES, StructFieldsAndParametersKeepTheirIntegers) {
+    std::string body =
+        Body(ShaderToES("#version 410 core\nstruct Hit { float t; vec3 p, n; int sphere, wall; };\n"
+                        "bool IsGlass(int s, float k) { return s == 1; }\n"
+                        "void main() { Hit h = Hit(1, vec3(0), vec3(0), -1, 2); IsGlass(2, 3); }\n",
+                        ShaderStage::Fragment));
+    EXPECT_NE(body.find("Hit(1.0, vec3(0.0), vec3(0.0), -1, 2)"), std::string::npos) << body;
+    EXPECT_NE(body.find("IsGlass(2, 3.0)"), std::string::npos) << body;
 }

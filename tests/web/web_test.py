@@ -27,8 +27,13 @@ SIZE = 256
 # A different rasterizer (coverage, multisample pattern, texture filtering and precision differ):
 # the mean of |difference| over all channels, and the share of pixels with any channel more than 64
 # apart, each under its bound. Measured on the passing demos here: see README, In a browser.
-MEAN_LIMIT = 6.0
-FAR_LIMIT = 0.04
+MEAN_LIMIT = 3.0
+FAR_LIMIT = 0.02
+# Demos whose pictures alias by design, differently on each rasterizer: compared after averaging
+# 8 x 8 blocks, the mean under COARSE_MEAN_LIMIT and no more than FAR_LIMIT of the blocks more than
+# 64 apart, so that what they show is checked, not where the aliases fall (mipmap: 7.9, 0% here).
+COARSE = {"mipmap": "its GL_NEAREST and GL_LINEAR panels alias by design"}
+COARSE_MEAN_LIMIT = 12.0
 
 
 def read_png(path):
@@ -74,6 +79,19 @@ def read_png(path):
         previous = line
     pixels = [[tuple(row[x * n:x * n + 3]) for x in range(width)] for row in rows]
     return width, height, pixels
+
+
+def block_average(picture, n=8):
+    """picture with each n x n block replaced by one pixel, its mean."""
+    width, height, pixels = picture
+    rows = []
+    for by in range(0, height - n + 1, n):
+        row = []
+        for bx in range(0, width - n + 1, n):
+            block = [pixels[y][x] for y in range(by, by + n) for x in range(bx, bx + n)]
+            row.append(tuple(sum(p[c] for p in block) // len(block) for c in range(3)))
+        rows.append(row)
+    return width // n, height // n, rows
 
 
 def difference(a, b):
@@ -190,7 +208,7 @@ def main():
 
     def explain(url):
         dom, console = page_text(chromium, url)
-        failed = [l for l in dom.splitlines() if "data-failed" in l or 'class="failed"' in l]
+        failed = [l for l in dom.splitlines() if '<pre id="text" class="failed">' in l]
         return " | ".join((failed + console)[-6:])
 
     for demo, variants, why in demos:
@@ -206,10 +224,16 @@ def main():
             ref = os.path.join(out, f"{demo}-desktop.png")
             render(args.tool, ref, demo)
             picture, url = web(demo, "", demo)
-            mean, far = difference(picture, read_png(ref))
-            ok = mean < MEAN_LIMIT and far < FAR_LIMIT
-            check(demo, ok, f"mean |diff| {mean:.2f} (< {MEAN_LIMIT}), pixels far apart {100 * far:.2f}% "
-                            f"(< {100 * FAR_LIMIT:.0f}%)" + ("" if ok else " -- " + explain(url)))
+            desktop = read_png(ref)
+            coarse = demo in COARSE
+            if coarse:
+                picture, desktop = block_average(picture), block_average(desktop)
+            mean, far = difference(picture, desktop)
+            limit = COARSE_MEAN_LIMIT if coarse else MEAN_LIMIT
+            ok = mean < limit and far < FAR_LIMIT
+            check(demo, ok, ("8x8 blocks (" + COARSE[demo] + "): " if coarse else "") +
+                  f"mean |diff| {mean:.2f} (< {limit}), pixels far apart {100 * far:.2f}% "
+                  f"(< {100 * FAR_LIMIT:.0f}%)" + ("" if ok else " -- " + explain(url)))
         except (RuntimeError, ValueError, subprocess.TimeoutExpired) as e:
             check(demo, False, str(e))
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <map>
 #include <regex>
 #include <set>
 
@@ -62,7 +63,8 @@ bool ParseScalar(const std::string &text, float *value) {
         *value = t == "true" ? 1.f : 0.f;
         return true;
     }
-    if (!t.empty() && (t.back() == 'f' || t.back() == 'F' || t.back() == 'u' || t.back() == 'U')) t.pop_back();
+    if (!t.empty() && (t.back() == 'f' || t.back() == 'F' || t.back() == 'u' || t.back() == 'U'))
+        t.pop_back();
     if (t.empty()) return false;
     char *end = nullptr;
     *value = std::strtof(t.c_str(), &end);
@@ -133,7 +135,8 @@ void MoveUniformInitializers(const std::string &code, const std::string &mask, E
             std::string name = Trim(part.substr(0, eq));
             if (eq != std::string::npos) {
                 UniformDefault d{type, name, {}};
-                if (name.find('[') != std::string::npos || !ParseInitializer(type, part.substr(eq + 1), &d.values)) {
+                if (name.find('[') != std::string::npos ||
+                    !ParseInitializer(type, part.substr(eq + 1), &d.values)) {
                     ok = false;
                     shader->error = "cannot move the initializer of uniform " + type + " " + name +
                                     " (ES has none): only literals and constructors of literals";
@@ -145,7 +148,8 @@ void MoveUniformInitializers(const std::string &code, const std::string &mask, E
         }
         if (!ok) continue;
         std::string text = "uniform " + precision + type + " " + declared;
-        text += std::string(size_t(std::count(code.begin() + long(start), code.begin() + long(semi), '\n')), '\n');
+        text += std::string(size_t(std::count(code.begin() + long(start), code.begin() + long(semi), '\n')),
+                            '\n');
         edits->push_back({start, semi, text});
     }
 }
@@ -159,7 +163,8 @@ struct Token {
 // The tokens of code (comments already blanked): words, numbers, and operators of one or two characters.
 std::vector<Token> Tokens(const std::string &code) {
     std::vector<Token> tokens;
-    static const char *pairs[] = {"==", "!=", "<=", ">=", "&&", "||", "++", "--", "+=", "-=", "*=", "/=", "%=", "<<", ">>"};
+    static const char *pairs[] = {"==", "!=", "<=", ">=", "&&", "||", "++", "--",
+                                  "+=", "-=", "*=", "/=", "%=", "<<", ">>"};
     for (size_t i = 0; i < code.size();) {
         unsigned char c = (unsigned char)code[i];
         if (std::isspace(c)) {
@@ -169,10 +174,12 @@ std::vector<Token> Tokens(const std::string &code) {
             while (j < code.size() && (std::isalnum((unsigned char)code[j]) || code[j] == '_')) j++;
             tokens.push_back({i, j - i, code.substr(i, j - i), false, true});
             i = j;
-        } else if (std::isdigit(c) || (c == '.' && i + 1 < code.size() && std::isdigit((unsigned char)code[i + 1]))) {
+        } else if (std::isdigit(c) ||
+                   (c == '.' && i + 1 < code.size() && std::isdigit((unsigned char)code[i + 1]))) {
             size_t j = i;
-            while (j < code.size() && (std::isalnum((unsigned char)code[j]) || code[j] == '.' ||
-                                       ((code[j] == '+' || code[j] == '-') && (code[j - 1] == 'e' || code[j - 1] == 'E'))))
+            while (j < code.size() &&
+                   (std::isalnum((unsigned char)code[j]) || code[j] == '.' ||
+                    ((code[j] == '+' || code[j] == '-') && (code[j - 1] == 'e' || code[j - 1] == 'E'))))
                 j++;
             tokens.push_back({i, j - i, code.substr(i, j - i), true, false});
             i = j;
@@ -193,8 +200,8 @@ bool IsIntType(const std::string &w) {
 }
 
 bool IsOperator(const std::string &t) {
-    static const char *ops[] = {"=",  "==", "!=", "<",  ">",  "<=", ">=", "+",  "-", "*",
-                                "/",  "%",  "+=", "-=", "*=", "/=", "%=", "?",  ":", "&&", "||"};
+    static const char *ops[] = {"=", "==", "!=", "<",  ">",  "<=", ">=", "+", "-",  "*", "/",
+                                "%", "+=", "-=", "*=", "/=", "%=", "?",  ":", "&&", "||"};
     for (const char *o : ops)
         if (t == o) return true;
     return false;
@@ -224,13 +231,47 @@ std::string FloatLiterals(const std::string &code) {
             if (depth == 0 && t[j].word && (j == i + 1 || t[j - 1].text == ",")) ints.insert(x);
         }
     }
-    // the base name of the operand ending at token k (a.b.c -> a), or "" if it is not a name
+    // which arguments are integers, by callee: a struct's constructor (its fields) and the
+    // shader's own functions (their parameters), e.g. Hit(1e30, p, n, -1, -1)
+    std::map<std::string, std::vector<bool>> integerArguments;
+    for (size_t i = 0; i + 2 < t.size(); i++) {
+        if (t[i].text == "struct" && t[i + 1].word && t[i + 2].text == "{") {
+            std::vector<bool> fields;
+            std::string type;
+            for (size_t j = i + 3; j < t.size() && t[j].text != "}"; j++) {
+                if (type.empty() && t[j].word) {
+                    type = t[j].text;
+                } else if (t[j].word && (t[j - 1].text == "," || t[j - 1].text == type)) {
+                    fields.push_back(IsIntType(type));
+                } else if (t[j].text == ";") {
+                    type.clear();
+                }
+            }
+            integerArguments[t[i + 1].text] = fields;
+        } else if (t[i].word && t[i + 1].word && t[i + 2].text == "(") {  // type name(type a, type b) {
+            std::vector<bool> parameters;
+            size_t j = i + 3;
+            for (; j + 1 < t.size() && t[j].text != ")"; j++)
+                if (t[j].word && t[j + 1].word) parameters.push_back(IsIntType(t[j].text));
+            if (j + 1 < t.size() && t[j + 1].text == "{") integerArguments[t[i + 1].text] = parameters;
+        }
+    }
+    // the name of the integer operand ending at token k (a.b.c: c a struct's int member, or a an
+    // integer vector whose components these are), or "" if it is not one
     auto operandEndingAt = [&](long k) -> std::string {
+        if (k < 0 || !t[size_t(k)].word) return "";
+        if (ints.count(t[size_t(k)].text)) return t[size_t(k)].text;
         while (k >= 2 && t[size_t(k)].word && t[size_t(k - 1)].text == ".") k -= 2;
         return k >= 0 && t[size_t(k)].word ? t[size_t(k)].text : "";
     };
-    auto operandStartingAt = [&](size_t k) -> std::string { return k < t.size() && t[k].word ? t[k].text : ""; };
+    auto operandStartingAt = [&](size_t k) -> std::string {
+        return k < t.size() && t[k].word ? t[k].text : "";
+    };
+    auto integerOperator = [](const std::string &o) {
+        return o == "%" || o == "<<" || o == ">>" || o == "&" || o == "|" || o == "^" || o == "%=";
+    };
     std::vector<std::string> calls;  // the enclosing parentheses' callee (or "" / "[" / "layout")
+    std::vector<size_t> arguments;   // and which of its arguments this is
     std::vector<size_t> converted;
     std::vector<bool> keptInt(t.size(), false);  // literals left integers (so "k % 2 == 0" stays int)
     bool preprocessor = false;
@@ -242,34 +283,49 @@ std::string FloatLiterals(const std::string &code) {
         const std::string &x = t[i].text;
         if (x == "(" || x == "[") {
             calls.push_back(x == "[" ? "[" : i > 0 && t[i - 1].word ? t[i - 1].text : "");
+            arguments.push_back(0);
             continue;
         }
         if ((x == ")" || x == "]") && !calls.empty()) {
             calls.pop_back();
+            arguments.pop_back();
             continue;
         }
+        if (x == "," && !arguments.empty()) arguments.back()++;
         if (!t[i].number || preprocessor) continue;
         if (x.find_first_not_of("0123456789") != std::string::npos) continue;  // 1.0, 1e3, 4u, 0x10
         std::string call = calls.empty() ? "" : calls.back();
-        if (call == "[" || call == "layout" || IsIntType(call) || call == "texelFetch" || call == "textureSize" ||
-            call == "bitfieldExtract" || (i > 0 && t[i - 1].text == "case")) {
+        if (call == "[" || call == "layout" || IsIntType(call) || call == "texelFetch" ||
+            call == "textureSize" || call == "bitfieldExtract" || (i > 0 && t[i - 1].text == "case") ||
+            (integerArguments.count(call) && arguments.back() < integerArguments[call].size() &&
+             integerArguments[call][arguments.back()])) {
             keptInt[i] = true;
             continue;
         }
-        auto integerOperator = [](const std::string &o) {
-            return o == "%" || o == "<<" || o == ">>" || o == "&" || o == "|" || o == "^" || o == "%=";
-        };
         bool intContext = false;
         if (i >= 1 && IsOperator(t[i - 1].text)) {
             if (integerOperator(t[i - 1].text)) intContext = true;
             if (i >= 2 && ints.count(operandEndingAt(long(i) - 2))) intContext = true;
             if (i >= 2 && t[i - 2].number && keptInt[i - 2]) intContext = true;
-            if (i >= 2 && t[i - 2].text == ")") {  // int(x) * 2: the call before the operator
+            if (i >= 2 && t[i - 2].text == ")") {
+                // int(x) * 2, (gl_VertexID & 1) * 4: an integer call or group before the operator (a
+                // group with an integer name or operator in it, and no float literal)
                 int depth = 0;
                 for (long k = long(i) - 2; k >= 0; k--) {
                     if (t[size_t(k)].text == ")") depth++;
                     if (t[size_t(k)].text == "(" && --depth == 0) {
-                        if (k >= 1 && IsIntType(t[size_t(k - 1)].text)) intContext = true;
+                        bool call = k >= 1 && t[size_t(k - 1)].word;
+                        if (call && IsIntType(t[size_t(k - 1)].text)) intContext = true;
+                        if (!call) {
+                            bool integer = false, real = false;
+                            for (size_t j = size_t(k) + 1; j + 2 < i; j++) {
+                                const Token &g = t[j];
+                                if (ints.count(g.text) || integerOperator(g.text) || (g.number && keptInt[j]))
+                                    integer = true;
+                                if (g.number && g.text.find_first_of(".eE") != std::string::npos) real = true;
+                            }
+                            if (integer && !real) intContext = true;
+                        }
                         break;
                     }
                 }
@@ -290,7 +346,8 @@ std::string FloatLiterals(const std::string &code) {
             converted.push_back(i);
     }
     std::string out = code;
-    for (auto it = converted.rbegin(); it != converted.rend(); ++it) out.insert(t[*it].at + t[*it].length, ".0");
+    for (auto it = converted.rbegin(); it != converted.rend(); ++it)
+        out.insert(t[*it].at + t[*it].length, ".0");
     return out;
 }
 
@@ -315,15 +372,17 @@ ESShader ShaderToES(const std::string &code, ShaderStage stage) {
     if (std::regex_search(mask, m, version)) edits.push_back({0, size_t(m.length(0)), ""});
     // No layout(location) on the outputs of a vertex shader or the inputs of a fragment shader.
     if (stage != ShaderStage::Other) {
-        const std::regex varying(stage == ShaderStage::Vertex
-                                     ? R"(layout\s*\(\s*location\s*=\s*\d+\s*\)(?=\s*(?:(?:flat|smooth|centroid)\s+)*out\b))"
-                                     : R"(layout\s*\(\s*location\s*=\s*\d+\s*\)(?=\s*(?:(?:flat|smooth|centroid)\s+)*in\b))");
-        for (auto it = std::sregex_iterator(mask.begin(), mask.end(), varying); it != std::sregex_iterator(); ++it)
+        const std::regex varying(
+            stage == ShaderStage::Vertex
+                ? R"(layout\s*\(\s*location\s*=\s*\d+\s*\)(?=\s*(?:(?:flat|smooth|centroid)\s+)*out\b))"
+                : R"(layout\s*\(\s*location\s*=\s*\d+\s*\)(?=\s*(?:(?:flat|smooth|centroid)\s+)*in\b))");
+        for (auto it = std::sregex_iterator(mask.begin(), mask.end(), varying); it != std::sregex_iterator();
+             ++it)
             edits.push_back({size_t(it->position()), size_t(it->position() + it->length()), ""});
     }
     static const std::regex noperspective(R"(\bnoperspective\b)");
-    for (auto it = std::sregex_iterator(mask.begin(), mask.end(), noperspective); it != std::sregex_iterator();
-         ++it)
+    for (auto it = std::sregex_iterator(mask.begin(), mask.end(), noperspective);
+         it != std::sregex_iterator(); ++it)
         edits.push_back({size_t(it->position()), size_t(it->position() + it->length()), ""});
     MoveUniformInitializers(code, mask, &out, &edits);
     std::sort(edits.begin(), edits.end(), [](const Edit &a, const Edit &b) { return a.from > b.from; });

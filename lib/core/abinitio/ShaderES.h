@@ -16,9 +16,9 @@ struct UniformDefault {
 };
 
 struct ESShader {
-    std::string code;                     // the ES 3.0 text
-    std::vector<UniformDefault> defaults; // to set after linking
-    std::string error;                    // why a desktop construct could not be rewritten ("" if none)
+    std::string code;                      // the ES 3.0 text
+    std::vector<UniformDefault> defaults;  // to set after linking
+    std::string error;                     // why a desktop construct could not be rewritten ("" if none)
 };
 
 // The ES 3.0 text of a desktop GLSL shader: "#version 300 es" on the first line, default

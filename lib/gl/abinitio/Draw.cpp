@@ -3,10 +3,18 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 #include "abinitio/ContextResources.h"
 
 namespace abinitio {
+
+// One corner of an expanded segment or dot (ES only; see expandedLineVertexShader).
+struct DrawCorner {
+    vec3 a, ca, b, cb;
+    float corner;
+};
 
 namespace {
 
@@ -126,6 +134,125 @@ const char *diskPixelShader = R"(
     }
 )";
 
+// OpenGL ES 3.0 (WebGL2) has no geometry shaders: there each segment and dot arrives as the corners
+// of its rectangle, each vertex with both ends (or the centre) and its corner number, and the vertex
+// shader places the corner as the geometry shaders above do. The screen-linear (noperspective)
+// pixel position is interpolated as (pixel * w, w) and divided back in the pixel shader.
+const char *expandedLineVertexShader = R"(
+    #version 410 core
+    layout(location = 0) in vec3 pointA;
+    layout(location = 1) in vec3 colorA;
+    layout(location = 2) in vec3 pointB;
+    layout(location = 3) in vec3 colorB;
+    layout(location = 4) in float corner;
+    uniform mat4 view;
+    uniform vec2 viewport;
+    uniform float halfWidth;
+    flat out vec2 end1, end2;
+    flat out vec3 color1, color2;
+    out vec3 pixelW;
+    vec2 Pixel(vec4 c) { return (c.xy / c.w * .5 + .5) * viewport; }
+    vec4 Clip(vec2 px, vec4 c) { return vec4((px / viewport * 2 - 1) * c.w, c.z, c.w); }
+    void main() {
+        vec4 a = view * vec4(pointA, 1), b = view * vec4(pointB, 1);
+        vec3 ca = colorA, cb = colorB;
+        float da = a.z + a.w, db = b.z + b.w;
+        if (da < 0 && db < 0) { gl_Position = vec4(0, 0, 2, 1); return; }
+        if (da < 0) { float t = da / (da - db); a = mix(a, b, t); ca = mix(ca, cb, t); }
+        if (db < 0) { float t = db / (db - da); b = mix(b, a, t); cb = mix(cb, ca, t); }
+        vec2 pa = Pixel(a), pb = Pixel(b), d = pb - pa;
+        float len = length(d), r = halfWidth + 1;
+        vec2 u = len > 1e-4 ? d / len : vec2(1, 0), n = vec2(-u.y, u.x);
+        int i = int(corner);
+        vec2 c = i == 0 ? pa - r * (u - n) : i == 1 ? pa - r * (u + n) : i == 2 ? pb + r * (u + n) : pb + r * (u - n);
+        end1 = pa; end2 = pb; color1 = ca; color2 = cb;
+        gl_Position = Clip(c, i < 2 ? a : b);
+        pixelW = vec3(c * gl_Position.w, gl_Position.w);
+    }
+)";
+
+const char *expandedLinePixelShader = R"(
+    #version 410 core
+    flat in vec2 end1, end2;
+    flat in vec3 color1, color2;
+    in vec3 pixelW;
+    uniform float halfWidth, opacity;
+    out vec4 pColor;
+    void main() {
+        vec2 pixel = pixelW.xy / pixelW.z;
+        vec2 d = end2 - end1;
+        float len2 = dot(d, d);
+        float t = len2 > 0 ? clamp(dot(pixel - end1, d) / len2, 0, 1) : 0;
+        float coverage = clamp(halfWidth + .5 - length(pixel - end1 - t * d), 0, 1);
+        if (coverage <= 0) discard;
+        pColor = vec4(mix(color1, color2, t), coverage * opacity);
+    }
+)";
+
+const char *expandedDiskVertexShader = R"(
+    #version 410 core
+    layout(location = 0) in vec3 pointA;
+    layout(location = 1) in vec3 colorA;
+    layout(location = 4) in float corner;
+    uniform mat4 view;
+    uniform vec2 viewport;
+    uniform float radius;
+    flat out vec3 color;
+    out vec3 offsetW;
+    void main() {
+        vec4 p = view * vec4(pointA, 1);
+        if (p.w <= 0) { gl_Position = vec4(0, 0, 2, 1); return; }
+        int i = int(corner);
+        vec2 offset = (radius + 1) * vec2(i % 2 == 0 ? -1 : 1, i < 2 ? -1 : 1);
+        color = colorA;
+        gl_Position = p + vec4(2 * offset / viewport * p.w, 0, 0);
+        offsetW = vec3(offset * gl_Position.w, gl_Position.w);
+    }
+)";
+
+const char *expandedDiskPixelShader = R"(
+    #version 410 core
+    in vec3 offsetW;
+    flat in vec3 color;
+    uniform float radius, ringHalfWidth, opacity;
+    out vec4 pColor;
+    void main() {
+        float d = length(offsetW.xy / offsetW.z);
+        float coverage = ringHalfWidth > 0 ? clamp(ringHalfWidth + .5 - abs(d - (radius - ringHalfWidth)), 0, 1)
+                                           : clamp(radius + .5 - d, 0, 1);
+        if (coverage <= 0) discard;
+        pColor = vec4(color, coverage * opacity);
+    }
+)";
+
+// The corners of the segments (p[i], p[i+1]) as two triangles each, in the strip order the
+// geometry shader emits (0 1 2, 2 1 3).
+std::vector<DrawCorner> SegmentCorners(const std::vector<std::pair<vec3, vec3>> &points,
+                                       const std::vector<std::pair<vec3, vec3>> &colors) {
+    std::vector<DrawCorner> out;
+    for (size_t s = 0; s < points.size(); s++)
+        for (int k : {0, 1, 2, 2, 1, 3})
+            out.push_back({points[s].first, colors[s].first, points[s].second, colors[s].second, float(k)});
+    return out;
+}
+
+// Sets the vertex array's attributes for DrawCorner (ES) or for the plain vertex {point, color}.
+void CornerAttributes(bool corners, GLsizei plainStride) {
+    if (corners) {
+        for (GLuint i = 0; i < 5; i++) glEnableVertexAttribArray(i);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(DrawCorner), (void *)offsetof(DrawCorner, a));
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(DrawCorner), (void *)offsetof(DrawCorner, ca));
+        glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(DrawCorner), (void *)offsetof(DrawCorner, b));
+        glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, sizeof(DrawCorner), (void *)offsetof(DrawCorner, cb));
+        glVertexAttribPointer(4, 1, GL_FLOAT, GL_FALSE, sizeof(DrawCorner),
+                              (void *)offsetof(DrawCorner, corner));
+    } else {
+        for (GLuint i = 2; i < 5; i++) glDisableVertexAttribArray(i);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, plainStride, (void *)0);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, plainStride, (void *)sizeof(vec3));
+    }
+}
+
 // Saves the bindings Draw changes and puts them back, so a demo that bound its own program or
 // vertex array once is not disturbed; sets "over" blending for the draw.
 class StateGuard {
@@ -180,8 +307,16 @@ bool Drawer::Ready() {
     if (vao) return true;
     if (failed) return false;
     triangles.Reset(LinkProgramViaCode(&vertexShader, &trianglePixelShader));
-    lines.Reset(LinkProgramViaCode(&vertexShader, nullptr, nullptr, &lineGeometryShader, &linePixelShader));
-    disks.Reset(LinkProgramViaCode(&vertexShader, nullptr, nullptr, &diskGeometryShader, &diskPixelShader));
+    expanded = ContextIsES();
+    if (expanded) {  // no geometry shaders: the corners come from the CPU (see expandedLineVertexShader)
+        lines.Reset(LinkProgramViaCode(&expandedLineVertexShader, &expandedLinePixelShader));
+        disks.Reset(LinkProgramViaCode(&expandedDiskVertexShader, &expandedDiskPixelShader));
+    } else {
+        lines.Reset(
+            LinkProgramViaCode(&vertexShader, nullptr, nullptr, &lineGeometryShader, &linePixelShader));
+        disks.Reset(
+            LinkProgramViaCode(&vertexShader, nullptr, nullptr, &diskGeometryShader, &diskPixelShader));
+    }
     if (!triangles || !lines || !disks) {
         std::fprintf(stderr, "Draw: cannot build the draw shaders; nothing will be drawn\n");
         failed = true;
@@ -203,7 +338,18 @@ bool Drawer::Ready() {
 void Drawer::Upload(const Vertex *vertices, int n) {
     vao.Bind();
     glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    if (expanded) CornerAttributes(false, sizeof(Vertex));
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(n * sizeof(Vertex)), vertices, GL_STREAM_DRAW);
+}
+
+// ES only: uploads the corners of segments or dots and draws their triangles with the bound program.
+void Drawer::UploadCorners(const std::vector<DrawCorner> &corners) {
+    vao.Bind();
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    CornerAttributes(true, 0);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(corners.size() * sizeof(DrawCorner)), corners.data(),
+                 GL_STREAM_DRAW);
+    glDrawArrays(GL_TRIANGLES, 0, GLsizei(corners.size()));
 }
 
 // Binds program p and gives it the view (and, for the expanding shaders, the viewport).
@@ -221,11 +367,15 @@ void Drawer::Line(vec3 p1, vec3 p2, float width, vec3 c1, vec3 c2, float opacity
     if (width <= 0) return;
     StateGuard guard;  // first, so building the objects on first use disturbs nothing
     if (!Ready()) return;
-    Vertex v[2] = {{p1, c1}, {p2, c2}};
-    Upload(v, 2);
     Begin(lines);
     SetUniform(lines, "halfWidth", width / 2);
     SetUniform(lines, "opacity", opacity);
+    if (expanded) {
+        UploadCorners(SegmentCorners({{p1, p2}}, {{c1, c2}}));
+        return;
+    }
+    Vertex v[2] = {{p1, c1}, {p2, c2}};
+    Upload(v, 2);
     glDrawArrays(GL_LINES, 0, 2);
 }
 
@@ -234,12 +384,19 @@ void Drawer::LineStrip(const vec3 *points, int n, vec3 color, float opacity, flo
     if (n < 2 || width <= 0) return;
     StateGuard guard;
     if (!Ready()) return;
-    std::vector<Vertex> v(static_cast<size_t>(n));
-    for (int i = 0; i < n; i++) v[size_t(i)] = {points[i], color};
-    Upload(v.data(), n);
     Begin(lines);
     SetUniform(lines, "halfWidth", width / 2);
     SetUniform(lines, "opacity", opacity);
+    if (expanded) {
+        std::vector<std::pair<vec3, vec3>> segments, colors;
+        for (int i = 0; i + 1 < n + (closed ? 1 : 0); i++)
+            segments.push_back({points[i], points[(i + 1) % n]}), colors.push_back({color, color});
+        UploadCorners(SegmentCorners(segments, colors));
+        return;
+    }
+    std::vector<Vertex> v(static_cast<size_t>(n));
+    for (int i = 0; i < n; i++) v[size_t(i)] = {points[i], color};
+    Upload(v.data(), n);
     glDrawArrays(closed ? GL_LINE_LOOP : GL_LINE_STRIP, 0, n);
 }
 
@@ -248,12 +405,16 @@ void Drawer::Disk(vec3 p, float diameter, vec3 color, float opacity, bool ring) 
     if (diameter <= 0) return;
     StateGuard guard;
     if (!Ready()) return;
-    Vertex v = {p, color};
-    Upload(&v, 1);
     Begin(disks);
     SetUniform(disks, "radius", diameter / 2);
     SetUniform(disks, "ringHalfWidth", ring ? std::max(2.f, diameter / 8) / 2 : 0.f);
     SetUniform(disks, "opacity", opacity);
+    if (expanded) {
+        UploadCorners(SegmentCorners({{p, p}}, {{color, color}}));
+        return;
+    }
+    Vertex v = {p, color};
+    Upload(&v, 1);
     glDrawArrays(GL_POINTS, 0, 1);
 }
 

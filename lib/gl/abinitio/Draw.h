@@ -27,6 +27,8 @@
 
 namespace abinitio {
 
+struct DrawCorner;  // Draw.cpp: a segment's or dot's corner where there are no geometry shaders (ES)
+
 // One context's drawing programs, buffers and state. The free functions below use the current
 // context's Drawer (CurrentDrawer()); an application may also own one. GL objects are made on first
 // use, with that context current, and deleted by Release() or the destructor.
@@ -64,11 +66,13 @@ private:
     };
     bool Ready();
     void Upload(const Vertex *vertices, int n);
+    // ES (no geometry shaders): segments and dots as the corners of their rectangles.
+    void UploadCorners(const std::vector<DrawCorner> &corners);
     // Binds program p with the view (and viewport) uniforms set.
     void Begin(GLuint p);
     mat4 view;
     int2 viewport = int2(1, 1);
-    bool viewportSet = false, failed = false;
+    bool viewportSet = false, failed = false, expanded = false;
     Program triangles, lines, disks;
     VertexArray vao;
     Buffer vbo;

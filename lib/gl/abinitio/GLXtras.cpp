@@ -86,12 +86,6 @@ std::string AnnotateLog(const std::string &log, const std::string &source) {
     return out.str();
 }
 
-// Whether the current context is OpenGL ES (WebGL2 in the browser build): its shaders are rewritten.
-bool ContextIsES() {
-    const GLubyte *version = glGetString(GL_VERSION);
-    return version && std::strncmp(reinterpret_cast<const char *>(version), "OpenGL ES", 9) == 0;
-}
-
 // The uniforms' initial values that each ES shader had to give up, by shader, set once it is linked.
 std::map<GLuint, std::vector<UniformDefault>> &ESDefaults() {
     static std::map<GLuint, std::vector<UniformDefault>> defaults;
@@ -174,6 +168,11 @@ GLuint Compile(const char *code, GLint type, const std::string &origin) {
 }
 
 }  // namespace
+
+bool ContextIsES() {
+    const GLubyte *version = glGetString(GL_VERSION);
+    return version && std::strncmp(reinterpret_cast<const char *>(version), "OpenGL ES", 9) == 0;
+}
 
 void SetShaderErrorHandler(void (*handler)(const std::string &)) {
     errorHandler = handler ? handler : PrintToStderr;

@@ -72,6 +72,8 @@ int PrintGLErrors(const char *title = nullptr);
 
 // Installs the GL debug-message callback (GL 4.3 or KHR_debug); errors are printed and counted.
 void EnableDebugOutput();
+// Whether the current context is OpenGL ES (WebGL2 in the browser build), whose shaders are rewritten.
+bool ContextIsES();
 // Number of GL errors seen by the debug callback or PrintGLErrors since the last reset.
 int GLErrorCount();
 void ResetGLErrorCount();

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "abinitio/ContextResources.h"
+
 namespace abinitio {
 
 namespace {
@@ -77,6 +79,11 @@ bool Magnifier::Ready(int2 size) {
     return window.Create(size.i1, size.i2, 0, nullptr, false);  // colour only, single-sampled
 }
 
+// The framebuffer resolved for the magnifiers of an OpenGL ES context (one per context).
+struct ResolvedForES {
+    RenderTarget target;
+};
+
 // A blit rather than glReadPixels: it resolves multisampled framebuffers (which glReadPixels
 // refuses) and keeps the pixels on the GPU.
 void Magnifier::Display(int2 displayLoc, int width, int height, bool showSrcWindow) {
@@ -93,6 +100,18 @@ void Magnifier::Display(int2 displayLoc, int width, int height, bool showSrcWind
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_SCISSOR_TEST);
     int2 n = SourceSize(), c = SourceCorner();
+    // OpenGL ES blits from a multisampled framebuffer only to the same rectangle: there the whole
+    // framebuffer is resolved first, and the window's part is copied from that.
+    GLint samples = 0;
+    if (ContextIsES()) glGetIntegerv(GL_SAMPLES, &samples);
+    if (samples > 0 && Ready(n)) {
+        RenderTarget &resolved = CurrentResources().Get<ResolvedForES>().target;
+        if (resolved.Width() != width || resolved.Height() != height)
+            resolved.Create(width, height, 0, nullptr, false);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved.DrawFramebuffer());
+        glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved.DrawFramebuffer());
+    }
     if (Ready(n)) {
         // Grey first, then the part of the window that lies inside the framebuffer.
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, window.DrawFramebuffer());

@@ -83,9 +83,9 @@ inline const char *&UnsupportedStage() {
 // lines and program point size have no switch, seamless cube maps and restart are always on).
 inline bool DesktopOnly(GLenum cap) {
     return cap == GL_MULTISAMPLE || cap == GL_LINE_SMOOTH || cap == GL_POLYGON_SMOOTH ||
-           cap == GL_PROGRAM_POINT_SIZE || cap == GL_TEXTURE_CUBE_MAP_SEAMLESS || cap == GL_PRIMITIVE_RESTART ||
-           cap == GL_DEBUG_OUTPUT || cap == GL_DEBUG_OUTPUT_SYNCHRONOUS || cap == GL_POLYGON_OFFSET_LINE ||
-           (cap >= GL_CLIP_DISTANCE0 && cap < GL_CLIP_DISTANCE0 + 8);
+           cap == GL_PROGRAM_POINT_SIZE || cap == GL_TEXTURE_CUBE_MAP_SEAMLESS ||
+           cap == GL_PRIMITIVE_RESTART || cap == GL_DEBUG_OUTPUT || cap == GL_DEBUG_OUTPUT_SYNCHRONOUS ||
+           cap == GL_POLYGON_OFFSET_LINE || (cap >= GL_CLIP_DISTANCE0 && cap < GL_CLIP_DISTANCE0 + 8);
 }
 inline void Enable(GLenum cap) {
     if (cap == GL_PRIMITIVE_RESTART) cap = GL_PRIMITIVE_RESTART_FIXED_INDEX;
