@@ -57,9 +57,11 @@ fi
 
 # --- the pages ---
 cp "$OUT/app/abinitio.js" "$OUT/app/abinitio.wasm" "$OUT/app/abinitio.data" "$SITE/"
-# (node 18+ would fetch() the .wasm by its path, which emscripten 3.1.6 does not expect)
-node --no-experimental-fetch "$OUT/app/abinitio.js" --list >"$OUT/demos.tsv" 2>/dev/null ||
-  node "$OUT/app/abinitio.js" --list >"$OUT/demos.tsv"
+# The program's own list of the demos and why some cannot run here, from node (in the build folder:
+# the .data file is found relative to it; node 18+ would fetch() the .wasm, which emscripten 3.1.6
+# does not expect there)
+(cd "$OUT/app" && { node --no-experimental-fetch abinitio.js --list 2>/dev/null || node abinitio.js --list; }) \
+  >"$OUT/demos.tsv"
 cp "$OUT/demos.tsv" "$SITE/demos.tsv"  # the tests read it too
 python3 "$ROOT/web/make_pages.py" "$OUT/demos.tsv" "$ROOT/web/demo.html" "$ROOT/web/unsupported.html" "$SITE"
 echo "web.sh: the site is in $SITE; to look at it:"
