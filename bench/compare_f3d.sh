@@ -56,9 +56,18 @@ seconds() {
 
 # The median of the numbers given.
 median() { printf '%s\n' "$@" | sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
+# "MEDIAN MIN MAX" of the ratios a_i / b_i of two equally long lists given as "a1 a2 ... -- b1 b2 ...".
+ratios() {
+    printf '%s\n' "$@" | awk '$1 == "--" {split_at = NR; next} {v[NR] = $1}
+        END {for (i = 1; i < split_at; i++) print v[i] / v[split_at + i]}' | sort -g |
+        awk '{r[NR] = $1} END {m = (NR % 2) ? r[(NR + 1) / 2] : (r[NR / 2] + r[NR / 2 + 1]) / 2;
+                               printf "%.2f %.2f %.2f\n", m, r[1], r[NR]}'
+}
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs); $(date -u +%F)"
-echo "runs: $runs of each, alternating; medians in seconds, by the clock and in CPU time (user + system)"
+echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "runs: $runs of each, alternating; medians in seconds, by the clock and in CPU time (user + system);"
+echo "ratios: the median of the runs' ratios (abinitio / the f3d run beside it), and their range"
 for mesh in torus.stl torus.obj; do
     ours=() theirs=() oursCpu=() theirsCpu=()
     for _ in $(seq "$runs"); do
@@ -70,6 +79,9 @@ for mesh in torus.stl torus.obj; do
         theirs+=("$wall") theirsCpu+=("$cpu")
     done
     a=$(median "${ours[@]}") f=$(median "${theirs[@]}") ac=$(median "${oursCpu[@]}") fc=$(median "${theirsCpu[@]}")
-    printf '%-10s wall: abinitio %6.2f s, f3d %6.2f s, ratio %.2fx   cpu: abinitio %5.2f s, f3d %5.2f s, ratio %.2fx   (goal <= 0.5x)\n' \
-        "$mesh" "$a" "$f" "$(echo "$a / $f" | bc -l)" "$ac" "$fc" "$(echo "$ac / $fc" | bc -l)"
+    read -r rw rwlo rwhi < <(ratios "${ours[@]}" -- "${theirs[@]}")
+    read -r rc rclo rchi < <(ratios "${oursCpu[@]}" -- "${theirsCpu[@]}")
+    printf '%-10s wall: abinitio %6.2f s, f3d %6.2f s, ratio %.2fx (%.2f-%.2f)   cpu: abinitio %5.2f s, f3d %5.2f s, ratio %.2fx (%.2f-%.2f)   (goal <= 0.5x)\n' \
+        "$mesh" "$a" "$f" "$rw" "$rwlo" "$rwhi" "$ac" "$fc" "$rc" "$rclo" "$rchi"
 done
+echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -62,22 +62,32 @@ def main():
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--only", default="", help="run only labels containing this text")
     args = ap.parse_args()
+    load_before = open("/proc/loadavg").read().split()[:3]
     runs = [r for r in RUNS if args.only in r[0]]
     results = {label: [] for label, _, _ in runs}
     for _ in range(args.rounds):
         for label, name, env in runs:
             results[label].append(run_once(args.bench, name, env))
     med = {label: {k: statistics.median(r[k] for r in rs) for k in rs[0]} for label, rs in results.items()}
-    print("medians of %d fresh processes each, alternating:" % args.rounds)
+    print("medians of %d fresh processes each, alternating (load average before: %s):"
+          % (args.rounds, " ".join(load_before)))
     print("  %-24s %10s %10s %10s" % ("reader", "real ms", "cpu ms", "peak MB"))
     for label, m in med.items():
         print("  %-24s %10.0f %10.0f %10.0f" % (label, m["real_time"], m["cpu_time"], m["peak_rss_MB"]))
-    print("ratios:")
+    print("ratios: the median of the rounds' ratios (each round runs ours beside the peer), their range,")
+    print("and the same in the reading thread's CPU time (which waiting for a shared core does not inflate;")
+    print("rapidobj's other threads are not in it):")
     for ours, peer, value, goal in GOALS:
         if ours in med and peer in med:
-            r = med[ours][value] / med[peer][value]
-            print("  %-22s / %-22s %-12s %5.2f  (goal <= %.2f: %s)"
-                  % (ours, peer, value, r, goal, "met" if r <= goal else "NOT met"))
+            def per_round(key):
+                rs = sorted(a[key] / b[key] for a, b in zip(results[ours], results[peer]))
+                return statistics.median(rs), rs[0], rs[-1]
+            r, lo, hi = per_round(value)
+            line = "  %-22s / %-22s %-12s %5.2f (%.2f-%.2f)" % (ours, peer, value, r, lo, hi)
+            if value == "real_time":
+                line += "  cpu %5.2f (%.2f-%.2f)" % per_round("cpu_time")
+            print(line + "  (goal <= %.2f: %s)" % (goal, "met" if r <= goal else "NOT met"))
+    print("load average after: %s" % " ".join(open("/proc/loadavg").read().split()[:3]))
 
 
 if __name__ == "__main__":

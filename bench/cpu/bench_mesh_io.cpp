@@ -15,11 +15,13 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "Ratios.h"
 #include "abinitio/MeshIO.h"
 #include "abinitio/MeshTopology.h"
+#include "abinitio/ParseNumber.h"
 
 #ifdef ABINITIO_HAVE_TINYOBJLOADER
 #include <tiny_obj_loader.h>
@@ -160,6 +162,74 @@ BENCHMARK(BM_ObjGrid_rapidobj)->Unit(benchmark::kMillisecond);
     return true;
 }();
 #endif
+
+// What parsing on both cores could give (issue #8 asked to measure it): the grid's numbers alone, the
+// file already in memory, parsed from line-aligned chunks on 1 or 2 threads, each into its own arrays,
+// with the reader's own number parsers. No merge, no de-duplication, no index checks: the part of the
+// reader that would split across threads, so its speed-up bounds a chunked reader's from above.
+void BM_ObjGridNumbers(benchmark::State &state) {
+    std::string file = GridObj(state);
+    if (file.empty()) return;
+    std::string text;
+    {
+        std::FILE *f = std::fopen(file.c_str(), "rb");
+        text.resize(fs::file_size(file));
+        if (!f || std::fread(text.data(), 1, text.size(), f) != text.size())
+            state.SkipWithError("cannot read");
+        if (f) std::fclose(f);
+    }
+    text.append(16, '\0');  // the parsers' padding
+    const char *begin = text.data(), *end = begin + text.size() - 16;
+    int threads = int(state.range(0));
+    // line-aligned chunk boundaries
+    std::vector<const char *> cuts = {begin};
+    for (int t = 1; t < threads; t++) {
+        const char *c = begin + (end - begin) * t / threads;
+        while (c < end && *c != '\n') c++;
+        cuts.push_back(c + 1);
+    }
+    cuts.push_back(end);
+    size_t numbers = 0;
+    for (auto _ : state) {
+        std::vector<std::vector<float>> floats(static_cast<size_t>(threads));
+        std::vector<std::vector<int>> ints(static_cast<size_t>(threads));
+        auto parse = [&](int t) {
+            std::vector<float> &floatsOut = floats[size_t(t)];
+            std::vector<int> &intsOut = ints[size_t(t)];
+            for (const char *p = cuts[size_t(t)]; p < cuts[size_t(t) + 1];) {
+                bool face = p[0] == 'f';
+                bool numbers = p[0] == 'v' || face;
+                while (*p != ' ' && *p != '\n') p++;
+                while (numbers && *p == ' ') {
+                    p++;
+                    if (face) {
+                        for (int k = 0; k < 3; k++) {
+                            int i = 0;
+                            p = ParseIntFast(p + (k > 0), i);
+                            intsOut.push_back(i);
+                        }
+                    } else {
+                        float f = 0;
+                        p = ParseFloatFast(p, f);
+                        floatsOut.push_back(f);
+                    }
+                }
+                while (*p != '\n') p++;
+                p++;
+            }
+        };
+        std::vector<std::thread> workers;
+        for (int t = 1; t < threads; t++) workers.emplace_back(parse, t);
+        parse(0);
+        for (std::thread &w : workers) w.join();
+        numbers = 0;
+        for (int t = 0; t < threads; t++) numbers += floats[size_t(t)].size() + ints[size_t(t)].size();
+    }
+    if (numbers != 1002001 * 8 + 2000000 * 9)
+        state.SkipWithError(("not the grid's numbers: " + std::to_string(numbers)).c_str());
+    state.counters["numbers"] = double(numbers);
+}
+BENCHMARK(BM_ObjGridNumbers)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 #ifdef ABINITIO_HAVE_TINYOBJLOADER
 // tinyobjloader on the grid.

@@ -5,8 +5,10 @@
 // same machine load; each frame ends with glFinish. Counters: both medians of wall-clock time and of
 // process CPU time (llvmpipe's rasterizer threads included), ours_x and ours_cpu_x (how many times
 // faster ours is: the median of the pairs' ratios) and the goal (at least 10).
-// The argument is the number of strings per frame: 40 (a RenderText per line) or 1 (one string with
-// '\n' between the lines, so one draw call for the frame).
+// The first argument is the number of strings per frame: 40 (a RenderText per line) or 1 (one string
+// with '\n' between the lines, so one draw call for the frame). The second is 1 when the text changes
+// every frame (a frame number starts each line), so that ours can never draw a string it has drawn
+// before from that string's cached texture: the glyph-by-glyph path, ours at its slowest.
 // Run: build/bench/bench_gl --benchmark_filter=Text
 #include <benchmark/benchmark.h>
 #include <ft2build.h>
@@ -179,6 +181,7 @@ double Median(std::vector<double> v) {
 // Alternates a frame of the book's way and a frame of ours, each frame kLines x kColumns glyphs.
 void TextFrame(benchmark::State &state) {
     int strings = int(state.range(0));
+    bool changing = state.range(1) != 0;
     std::string error;
     RenderTarget target;
     BookText book;
@@ -195,7 +198,17 @@ void TextFrame(benchmark::State &state) {
     auto bookFrame = [&] {
         for (int l = 0; l < kLines; l++) book.Render(lines[size_t(l)], 10, Baseline(l), black);
     };
+    int frame = 0;
     auto ourFrame = [&] {
+        if (changing) {  // a new frame number at the start of every line (the glyph count stays)
+            frame++;
+            page.clear();
+            for (std::string &line : lines) {
+                std::string number = std::to_string(1000000 + frame);
+                line.replace(0, 6, number.substr(1));
+                page += line + "\n";
+            }
+        }
         if (strings == 1)
             GetFont(kSize).Draw(page, 10, Baseline(0), kTarget, kTarget, black, kSize);
         else
@@ -229,4 +242,11 @@ void TextFrame(benchmark::State &state) {
 
 }  // namespace
 
-BENCHMARK(TextFrame)->Arg(40)->Arg(1)->Unit(benchmark::kMillisecond)->UseManualTime()->MinTime(2);
+BENCHMARK(TextFrame)
+    ->ArgNames({"strings", "changing"})
+    ->Args({40, 0})
+    ->Args({1, 0})
+    ->Args({40, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime()
+    ->MinTime(2);

@@ -440,6 +440,10 @@ TEST(MeshIO, StlRoundTripAndWeld) {
         ASSERT_EQ(p.size(), triangles.size() * 3);
         for (size_t t = 0; t < triangles.size(); t++)
             for (int k = 0; k < 3; k++) EXPECT_EQ(p[3 * t + k], points[triangles[t][k]]);
+        // the points alone (what `abinitio view` draws) are the same points in the same order
+        std::vector<vec3> alone{vec3(9, 9, 9)};
+        ASSERT_TRUE(ReadSTLPoints(file, alone, &error)) << error;
+        EXPECT_EQ(alone, p) << (binary ? "binary" : "ASCII");
         std::vector<vec3> welded;
         std::vector<int3> indexed;
         ASSERT_TRUE(ReadSTL(file, welded, indexed, &error)) << error;
@@ -512,6 +516,12 @@ TEST(MeshIO, StlErrors) {
         EXPECT_TRUE(points.empty() && normals.empty()) << c.name;
         std::vector<int3> triangles;
         EXPECT_FALSE(ReadSTL(file, points, triangles, &error)) << c.name;
+        // the points-only reader refuses the same files with the same words
+        std::string pointsError;
+        points = {vec3(1, 1, 1)};
+        EXPECT_FALSE(ReadSTLPoints(file, points, &pointsError)) << c.name;
+        EXPECT_EQ(pointsError, error) << c.name;
+        EXPECT_TRUE(points.empty()) << c.name;
     }
 }
 

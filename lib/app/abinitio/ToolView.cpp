@@ -1,8 +1,9 @@
 // abinitio view: one mesh file (OBJ or STL) in a window or rendered to a PNG, with the mesh demo's
 // shading (sec. 15): drag rotates, shift-drag moves, wheel dollies; F faceted, C back-face culling,
 // E the Euler characteristic V-E+F in the label.
-// Big meshes are made fast to show: an STL is not welded (drawn faceted, it looks the same), the
-// arrays are moved rather than copied, the label's V-E+F waits until after the first frame (window)
+// Big meshes are made fast to show: an STL is read as its points alone and drawn with glDrawArrays
+// (no welding, no normals, no index buffer: drawn faceted, it looks the same), the arrays are moved
+// rather than copied, the label's V-E+F waits until after the first frame (window)
 // or a key (E), and multisampling is off by default.
 #include <algorithm>
 #include <cctype>
@@ -84,6 +85,16 @@ bool IsStl(const std::string &path) {
     return tail == ".stl";
 }
 
+// Reads the mesh file as the viewer shows it: an STL as its points alone (a triangle soup).
+bool ReadForView(const std::string &file, MeshData &data, std::string *error) {
+    return ReadMeshFile(file, data, {.weldStl = false, .stlPointsOnly = true}, error);
+}
+
+// The triangles of what ReadForView read: a soup's are a third of its points.
+size_t TrianglesRead(const std::string &file, const MeshData &data) {
+    return IsStl(file) ? data.points.size() / 3 : data.triangles.size();
+}
+
 // A demo outside the registry: the mesh of `settings`, through the Camera.
 class MeshViewer : public Demo {
 public:
@@ -92,13 +103,17 @@ public:
     bool Init() override {
         std::string error;
         // View read the mesh before the first Init; a demo made again reads it again
-        if (settings.data.triangles.empty() &&
-            !ReadMeshFile(settings.mesh, settings.data, {.weldStl = false}, &error))
+        if (settings.data.points.empty() && !ReadForView(settings.mesh, settings.data, &error))
             return Fail(error);
-        big = settings.data.triangles.size() > kBigMesh;
+        stl = IsStl(settings.mesh);
+        big = TrianglesRead(settings.mesh, settings.data) > kBigMesh;
         {
             SlowStepNotice notice("buffering " + BaseName(settings.mesh));
-            if (!mesh.Set(std::move(settings.data))) return Fail(settings.mesh + ": bad triangle index");
+            bool ok = stl ? mesh.SetTriangleSoup(std::move(settings.data.points))
+                          : mesh.Set(std::move(settings.data));
+            settings.data = MeshData();
+            if (!ok)
+                return Fail(settings.mesh + (stl ? ": points not a multiple of 3" : ": bad triangle index"));
         }
         if (!settings.texture.empty() && !mesh.ReadTexture(settings.texture, &error)) return Fail(error);
         // A texture needs uvs; an STL (or an OBJ without vt) would otherwise render plain without a word.
@@ -108,7 +123,6 @@ public:
                          "not shown\n",
                          settings.mesh.c_str(), settings.texture.c_str());
         mesh.style.color = vec3(.75f, .78f, .85f);
-        stl = IsStl(settings.mesh);
         mesh.style.faceted = settings.faceted || stl;  // an STL model's facets are its shape (sec 15.1)
         if (!big) FindTopology();
         return true;
@@ -124,7 +138,7 @@ public:
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glEnable(GL_DEPTH_TEST);
         if (frames++ == 0 && big) {
-            SlowStepNotice notice("drawing " + std::to_string(mesh.triangles.size()) + " triangles");
+            SlowStepNotice notice("drawing " + std::to_string(mesh.TriangleCount()) + " triangles");
             mesh.Display(camera);
             glFinish();  // the drawing happens here, not in the call
         } else {
@@ -155,14 +169,14 @@ private:
         SlowStepNotice notice("finding V-E+F");
         std::vector<int> remap;
         weldedPoints = WeldPoints(mesh.points, remap);
-        euler = EulerCharacteristic(weldedPoints, RemapTriangles(mesh.triangles, remap));
+        euler = EulerCharacteristic(weldedPoints, RemapTriangles(mesh.IndexedTriangles(), remap));
     }
     // "file: V vertices, T triangles, V-E+F = X": an OBJ's vertices as read, an STL's once welded.
     std::string Label() const {
         std::string text = BaseName(settings.mesh) + ": ";
         if (!stl || euler)
             text += std::to_string(stl ? weldedPoints : int(mesh.points.size())) + " vertices, ";
-        text += std::to_string(mesh.triangles.size()) + " triangles, V-E+F ";
+        text += std::to_string(mesh.TriangleCount()) + " triangles, V-E+F ";
         return text + (euler ? "= " + std::to_string(*euler) : "(key E)");
     }
     Mesh mesh;
@@ -217,13 +231,15 @@ int View(const Args &args) {
     bool read = false;
     {
         SlowStepNotice notice("reading " + settings.mesh);
-        read = ReadMeshFile(settings.mesh, settings.data, {.weldStl = false}, &error);
+        read = ReadForView(settings.mesh, settings.data, &error);
     }
     if (!read) {
         std::fprintf(stderr, "abinitio view: %s\n", error.c_str());
         return 1;
     }
-    settings.samples = samples >= 0 ? samples : settings.data.triangles.size() > kBigMesh ? 0 : 4;
+    settings.samples = samples >= 0                                             ? samples
+                       : TrianglesRead(settings.mesh, settings.data) > kBigMesh ? 0
+                                                                                : 4;
     DemoInfo info{.id = "view", .chapter = 15, .section = "15.2", .title = "view " + settings.mesh};
     info.create = [] { return std::unique_ptr<Demo>(new MeshViewer); };
     if (window) {

@@ -324,6 +324,28 @@ bool ReadSTL(const std::string &filename, std::vector<vec3> &points, std::vector
         [&] { points.clear(), normals.clear(); });
 }
 
+// Reads an STL's points only, three a facet, straight from the pieces into points.
+bool ReadSTLPoints(const std::string &filename, std::vector<vec3> &points, std::string *error) {
+    points.clear();
+    return Guarded(
+        filename, error,
+        [&] {
+            StlFile file;
+            if (!OpenStl(filename, file, error)) return false;
+            if (!file.binary) {
+                std::vector<vec3> normals;
+                return ReadAsciiStl(filename, points, normals, error);
+            }
+            ReserveLarge(points, size_t(file.n) * 3);
+            return ForEachBinaryPiece(file, filename, error, [&](const float *f, uint32_t m, uint32_t) {
+                for (const float *end = f + 12 * size_t(m); f < end; f += 12)
+                    points.push_back(vec3(f + 3)), points.push_back(vec3(f + 6)),
+                        points.push_back(vec3(f + 9));
+            });
+        },
+        [&] { points.clear(); });
+}
+
 // Reads an STL as an indexed mesh with identical points welded as they are read.
 bool ReadSTL(const std::string &filename, std::vector<vec3> &points, std::vector<int3> &triangles,
              std::string *error) {

@@ -24,6 +24,11 @@ namespace abinitio {
 bool ReadSTL(const std::string &filename, std::vector<vec3> &points, std::vector<vec3> &normals,
              std::string *error = nullptr);
 
+// Reads an ASCII or binary STL file's points only, three a facet (triangle i is points 3i, 3i+1, 3i+2),
+// for drawing faceted with glDrawArrays: no normals and no index array are made. The checks and
+// messages are ReadSTL's (a non-finite facet normal is refused too).
+bool ReadSTLPoints(const std::string &filename, std::vector<vec3> &points, std::string *error = nullptr);
+
 // Reads an STL file as an indexed mesh for glDrawElements: bit-identical points are welded into one
 // (0 and -0 count as equal; the first seen is kept), so a closed STL model becomes a closed indexed
 // mesh. Points are numbered in the order they first appear.

@@ -96,14 +96,21 @@ inline bool IsDigit(char c) { return unsigned(c - '0') < 10; }
 
 // Parses [+-]digits at p (readable 16 bytes past the text; at most 9 digits, so no overflow) into out and
 // returns the end, or nullptr when it declines (no digits, or more than 9: the caller's exact parser
-// decides).
-inline const char *ParseIntFast(const char *p, int &out) {
+// decides). A digit at a time: indices are short, and this takes about half the instructions of the
+// eight-byte parse ReadDigits does (whose multiplies are one long dependency chain).
+[[gnu::always_inline]] inline const char *ParseIntFast(const char *p, int &out) {
     bool negative = *p == '-';
     p += (*p == '-' || *p == '+');
-    uint64_t value = 0;
-    if (detail::ReadDigits(p, value) - 1u > 8u) return nullptr;
+    unsigned d = unsigned(*p - '0');
+    if (d > 9) return nullptr;
+    uint32_t value = d;
+    int n = 1;
+    while ((d = unsigned(p[n] - '0')) <= 9) {
+        value = value * 10 + d;
+        if (++n > 9) return nullptr;
+    }
     out = negative ? -int(value) : int(value);
-    return p;
+    return p + n;
 }
 
 }  // namespace abinitio

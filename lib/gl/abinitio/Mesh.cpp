@@ -117,6 +117,7 @@ void Mesh::Take(Mesh &other) noexcept {
     toWorld = other.toWorld;
     wrtParent = other.wrtParent;
     style = other.style;
+    soup = std::exchange(other.soup, false);
     vao = std::move(other.vao);
     vbo = std::move(other.vbo);
     ebo = std::move(other.ebo);
@@ -149,6 +150,13 @@ bool ReadMeshFile(const std::string &filename, MeshData &data, const MeshReadOpt
         if (!ReadAsciiObj(filename, m, &why)) return Report(why, error), false;
     } else if (ext == ".stl" && options.weldStl) {
         if (!ReadSTL(filename, m.points, m.triangles, &why)) return Report(why, error), false;
+    } else if (ext == ".stl" && options.stlPointsOnly) {
+        if (!ReadSTLPoints(filename, m.points, &why)) return Report(why, error), false;
+        if (m.points.empty()) return Report(filename + ": no triangles", error), false;
+        if (options.standardize) SetUnitSize(m.points);
+        data = std::move(m);
+        if (error) error->clear();
+        return true;
     } else if (ext == ".stl") {
         // three points per facet, each with the facet's normal: triangle i is points 3i, 3i+1, 3i+2
         if (!ReadSTL(filename, m.points, m.normals, &why)) return Report(why, error), false;
@@ -205,6 +213,7 @@ bool Mesh::Set(MeshData &&data) {
     triangles = std::move(data.triangles);
     normals = std::move(data.normals);
     uvs = std::move(data.uvs);
+    soup = false;
     if (normals.size() != points.size()) SetVertexNormals(points, triangles, normals);
     if (uvs.size() != points.size()) uvs.clear();
     file.clear();
@@ -212,8 +221,26 @@ bool Mesh::Set(MeshData &&data) {
     return true;
 }
 
+bool Mesh::SetTriangleSoup(std::vector<vec3> &&pts) {
+    if (pts.size() % 3 != 0) return Clear(), false;
+    points = std::move(pts);
+    normals.clear(), uvs.clear(), triangles.clear();
+    soup = true;
+    file.clear();
+    Buffer();
+    return true;
+}
+
+std::vector<int3> Mesh::IndexedTriangles() const {
+    if (!soup) return triangles;
+    std::vector<int3> t(points.size() / 3);
+    for (size_t i = 0; i < t.size(); i++) t[i] = int3(int(3 * i), int(3 * i + 1), int(3 * i + 2));
+    return t;
+}
+
 void Mesh::Clear() {
     points.clear(), normals.clear(), uvs.clear(), triangles.clear();
+    soup = false;
     file.clear();
     vao.Reset();
     vbo.Reset();
@@ -222,8 +249,21 @@ void Mesh::Clear() {
 
 // One VBO: points, then normals, then uvs (sec 15.5 "Modify the application"), and an EBO of triangles.
 void Mesh::Buffer() {
-    if (triangles.empty()) {
+    if (TriangleCount() == 0) {
         vao.Reset(), vbo.Reset(), ebo.Reset();
+        return;
+    }
+    if (soup) {  // the points alone: the faceted normal comes from their derivatives, no index is needed
+        vao.Create();
+        vbo.Create(GL_ARRAY_BUFFER, points.data(), points.size() * sizeof(vec3));
+        ebo.Reset();
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+        glDisableVertexAttribArray(1);
+        glVertexAttrib3f(1, 0, 0, 1);
+        glDisableVertexAttribArray(2);
+        glVertexAttrib2f(2, 0, 0);
+        glBindVertexArray(0);
         return;
     }
     size_t sPts = points.size() * sizeof(vec3), sNrm = normals.size() * sizeof(vec3),
@@ -254,7 +294,7 @@ void Mesh::Display(const Camera &camera) const {
 }
 
 void Mesh::Display(const mat4 &view, const mat4 &persp) const {
-    if (triangles.empty() || !vao) return;
+    if (TriangleCount() == 0 || !vao) return;
     if (!program) {
         program.Reset(LinkProgramViaCode(&meshVertexShader, &meshPixelShader));
         if (!program) return;
@@ -271,7 +311,7 @@ void Mesh::Display(const mat4 &view, const mat4 &persp) const {
     SetUniform(program, "dif", style.diffuse);
     SetUniform(program, "spc", style.specular);
     SetUniform(program, "shininess", style.shininess);
-    SetUniform(program, "faceted", style.faceted);
+    SetUniform(program, "faceted", style.faceted || soup);  // a soup has no normals to smooth with
     SetUniform(program, "twoSided", style.twoSided);
     SetUniform(program, "useTexture", textured);
     SetUniform(program, "useCleaver", style.useCleaver);
@@ -290,7 +330,10 @@ void Mesh::Display(const mat4 &view, const mat4 &persp) const {
         glDisable(GL_CULL_FACE);
     }
     vao.Bind();
-    glDrawElements(GL_TRIANGLES, GLsizei(3 * triangles.size()), GL_UNSIGNED_INT, nullptr);
+    if (soup)
+        glDrawArrays(GL_TRIANGLES, 0, GLsizei(points.size()));
+    else
+        glDrawElements(GL_TRIANGLES, GLsizei(3 * triangles.size()), GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);
     if (wasCulling)
         glEnable(GL_CULL_FACE);
@@ -323,13 +366,13 @@ void Mesh::UpdateToWorld() {
 int Mesh::Euler() const {
     std::vector<int> remap;
     int n = WeldPoints(points, remap);
-    return EulerCharacteristic(n, RemapTriangles(triangles, remap));
+    return EulerCharacteristic(n, RemapTriangles(IndexedTriangles(), remap));
 }
 
 int Mesh::Genus() const {
     std::vector<int> remap;
     int n = WeldPoints(points, remap);
-    return abinitio::Genus(n, RemapTriangles(triangles, remap));
+    return abinitio::Genus(n, RemapTriangles(IndexedTriangles(), remap));
 }
 
 }  // namespace abinitio

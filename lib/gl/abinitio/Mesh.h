@@ -25,6 +25,9 @@ struct MeshReadOptions {
     // each facet keeps its own three points and the file's facet normal: the same picture (an STL is
     // drawn faceted), read without the cost of welding, for a viewer that only displays it.
     bool weldStl = true;
+    // STL only, with weldStl off: the points alone, three a facet (triangle i is points 3i, 3i+1, 3i+2),
+    // and neither normals nor triangles, for Mesh::SetTriangleSoup (drawn faceted, the same picture).
+    bool stlPointsOnly = false;
 };
 
 // Reads an .obj or .stl file into plain arrays as Mesh::Read does (normals computed when the file has
@@ -85,6 +88,14 @@ public:
     // Takes the arrays of data without copying them (normals computed when empty or the wrong size)
     // and buffers them. False (mesh cleared) if a triangle indexes outside points.
     bool Set(MeshData &&data);
+    // Takes points whose every three are a triangle (an unwelded STL) and buffers them alone: no
+    // normals, no index buffer; drawn with glDrawArrays and always faceted. False (mesh cleared) if
+    // the count is not a multiple of three.
+    bool SetTriangleSoup(std::vector<vec3> &&points);
+    // The number of triangles drawn: triangles.size(), or a third of the points of a triangle soup.
+    size_t TriangleCount() const { return soup ? points.size() / 3 : triangles.size(); }
+    // The triangles as indices: triangles, or (3i, 3i+1, 3i+2) for each of a triangle soup's.
+    std::vector<int3> IndexedTriangles() const;
     // Empties the mesh and deletes its GL objects (the texture, transforms and links stay).
     void Clear();
     // (Re)uploads points, normals, uvs and triangles into the mesh's VAO/VBO/EBO.
@@ -109,7 +120,7 @@ public:
     int Euler() const;
     int Genus() const;
 
-    bool Empty() const { return triangles.empty(); }
+    bool Empty() const { return TriangleCount() == 0; }
     // The GL objects, for tests and for drawing with another shader (0 when not buffered).
     GLuint Vao() const { return vao.Id(); }
     GLuint Vbo() const { return vbo.Id(); }
@@ -121,6 +132,7 @@ private:
     abinitio::Buffer vbo, ebo;
     Texture texture;
     mutable Program program;  // the mesh shader, built on first Display
+    bool soup = false;        // points alone, three a triangle (SetTriangleSoup); triangles is empty
     // Takes other's contents, fixing the hierarchy links to point at this.
     void Take(Mesh &other) noexcept;
     // Removes this from its parent's children and clears children's parent pointers.

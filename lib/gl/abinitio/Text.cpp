@@ -272,6 +272,7 @@ bool Font::Build(const std::string &fontFile, int height, std::string *error) {
         for (int r = 0; r < b.height; r++)
             std::copy(&b.rows[size_t(r) * b.width], &b.rows[size_t(r + 1) * b.width],
                       &texels[size_t(where[code].i2 + r) * w + where[code].i1]);
+        g.ax = where[code].i1, g.ay = where[code].i2;
         g.u0 = float(where[code].i1) / w, g.u1 = float(where[code].i1 + b.width) / w;
         g.v0 = float(where[code].i2) / h, g.v1 = float(where[code].i2 + b.height) / h;
     }
@@ -302,6 +303,12 @@ bool Font::Build(const std::string &fontFile, int height, std::string *error) {
     std::copy(loaded, loaded + 256, glyphs);
     file = fontFile, pixelHeight = height, atlasWidth = w, atlasHeight = h;
     ascender = asc, descender = desc, lineHeight = line;
+    atlasTexels = std::move(texels);
+    strings.clear();
+    // Hinted fonts advance by whole pixels; only then does a composed string match the glyphs drawn one
+    // by one (pixel for pixel where they do not overlap), so only then are strings cached.
+    wholePixels = line == std::floor(line);
+    for (const Glyph &g : glyphs) wholePixels &= g.advance == std::floor(g.advance);
     stats.atlasesBuilt++;
     return true;
 }
@@ -332,18 +339,133 @@ vec2 Font::Draw(std::string_view text, float x, float y, int width, int height, 
     return end + vec2(x, y);
 }
 
+const Font::CachedString *Font::Cached(std::string_view text) {
+    constexpr size_t kMostStrings = 4096;  // then the cache starts afresh (labels that keep changing)
+    auto it = strings.find(text);
+    if (it == strings.end()) {
+        if (strings.size() >= kMostStrings) strings.clear();
+        strings.emplace(std::string(text), CachedString());
+        return nullptr;
+    }
+    CachedString &s = it->second;
+    if (!s.composed) Compose(text, s);
+    return &s;
+}
+
+void Font::Compose(std::string_view text, CachedString &s) const {
+    s.composed = true;
+    // the glyphs' top-left corners in text space at scale 1 (y up), and the box around their ink
+    struct Placed {
+        const Glyph *g;
+        int x, top;
+    };
+    std::vector<Placed> placed;
+    int x0 = INT32_MAX, y0 = INT32_MAX, x1 = INT32_MIN, y1 = INT32_MIN;
+    float penX = 0, penY = 0;
+    ForEachCode(text, [&](unsigned code) {
+        if (code == '\n') {
+            penX = 0, penY -= lineHeight;
+            return;
+        }
+        const Glyph &g = GlyphFor(code);
+        if (g.width > 0 && g.height > 0) {
+            int x = int(penX) + g.left, top = int(penY) + g.top;
+            placed.push_back({&g, x, top});
+            x0 = std::min(x0, x), x1 = std::max(x1, x + g.width);
+            y0 = std::min(y0, top - g.height), y1 = std::max(y1, top);
+        }
+        penX += g.advance;
+    });
+    s.endX = penX, s.endY = penY;
+    if (placed.empty()) return;
+    // one texel of nothing around the ink, as the atlas has between glyphs, so filtering at the edges
+    // sees the same zeros
+    x0--, y0--, x1++, y1++;
+    s.x0 = x0, s.y0 = y0, s.width = x1 - x0, s.height = y1 - y0;
+    GLint maxSize = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+    if (s.width > maxSize || s.height > maxSize) return;  // drawn glyph by glyph instead
+    // texel row j (bottom-up, as GL stores it) covers text-space y in [y0 + j, y0 + j + 1]; overlapping
+    // glyphs combine as blending them one after another would: a + b - ab
+    std::vector<uint8_t> texels(size_t(s.width) * size_t(s.height), 0);
+    for (const Placed &p : placed)
+        for (int r = 0; r < p.g->height; r++) {
+            const uint8_t *src = &atlasTexels[size_t(p.g->ay + r) * size_t(atlasWidth) + size_t(p.g->ax)];
+            uint8_t *dst = &texels[size_t(p.top - r - 1 - y0) * size_t(s.width) + size_t(p.x - x0)];
+            for (int c = 0; c < p.g->width; c++)
+                dst[c] = uint8_t(dst[c] + src[c] - (dst[c] * src[c] + 127) / 255);
+        }
+    GLint activeUnit = 0, bound = 0, alignment = 4;
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &activeUnit);
+    glActiveTexture(GL_TEXTURE0);
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+    glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
+    Texture t;
+    t.Create();
+    glBindTexture(GL_TEXTURE_2D, t);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, s.width, s.height, 0, GL_RED, GL_UNSIGNED_BYTE, texels.data());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, GLuint(bound));
+    glActiveTexture(GLenum(activeUnit));
+    s.texture = std::move(t);
+    stats.stringsComposed++;
+}
+
+namespace {
+
+// True if transform, with a texel `scale` units of text space, puts one texel on one pixel of the
+// current viewport, unrotated, and text-space point (x, y) on a pixel corner: then filtering only
+// reproduces the texels, and nearest sampling (cheaper on a software rasteriser) gives the same picture.
+bool TexelsOnPixels(const mat4 &transform, float scale, float x, float y) {
+    GLint v[4] = {0, 0, 0, 0};
+    glGetIntegerv(GL_VIEWPORT, v);
+    auto pixel = [&](float px, float py, vec2 &out) {
+        vec4 c = transform * vec4(px, py, 0, 1);
+        if (std::fabs(c.w - 1) > 1e-6f) return false;
+        out = vec2(v[0] + (c.x + 1) * .5f * v[2], v[1] + (c.y + 1) * .5f * v[3]);
+        return true;
+    };
+    vec2 p00, p10, p01;
+    if (!pixel(x, y, p00) || !pixel(x + 64 * scale, y, p10) || !pixel(x, y + 64 * scale, p01)) return false;
+    auto near = [](float a, float b) { return std::fabs(a - b) < 1e-3f; };
+    return near(p10.x - p00.x, 64) && near(p10.y, p00.y) && near(p01.y - p00.y, 64) && near(p01.x, p00.x) &&
+           near(p00.x, std::round(p00.x)) && near(p00.y, std::round(p00.y));
+}
+
+}  // namespace
+
 vec2 Font::Draw(std::string_view text, const mat4 &transform, vec3 color, float size, const TextWarp &warp) {
     if (!Loaded()) return vec2(0, 0);
-    // Two triangles per visible glyph, each vertex a text-space point and its atlas uv.
+    // Two triangles per visible glyph, each vertex a text-space point and its atlas uv (or, for a
+    // cached string, two triangles of its own texture).
     struct Vertex {
         vec3 point;
         vec2 uv;
     };
     std::vector<Vertex> vertices;
-    vertices.reserve(text.size() * 6);
     float scale = size / pixelHeight;
+    GLuint texture = atlas;
+    GLenum filter = 0;  // set for a cached string's texture: nearest where texels land on pixels
     vec2 pen(0, 0);
-    ForEachCode(text, [&](unsigned code) {
+    const CachedString *cached = !warp && wholePixels ? Cached(text) : nullptr;
+    if (cached && (cached->texture || cached->width == 0)) {
+        pen = vec2(cached->endX, cached->endY) * scale;
+        if (cached->width == 0) return pen;  // no ink
+        float x0 = cached->x0 * scale, y0 = cached->y0 * scale;
+        float x1 = x0 + cached->width * scale, y1 = y0 + cached->height * scale;
+        vec2 p[4] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+        vec2 uv[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+        for (int i : {0, 1, 2, 0, 2, 3}) vertices.push_back({vec3(p[i].x, p[i].y, 0), uv[i]});
+        texture = cached->texture;
+        filter = TexelsOnPixels(transform, scale, x0, y0) ? GL_NEAREST : GL_LINEAR;
+    }
+    if (vertices.empty()) vertices.reserve(text.size() * 6);
+    ForEachCode(vertices.empty() ? text : std::string_view(), [&](unsigned code) {
         if (code == '\n') {
             pen = vec2(0, pen.y - lineHeight * scale);
             return;
@@ -393,7 +515,11 @@ vec2 Font::Draw(std::string_view text, const mat4 &transform, vec3 color, float 
     SetUniform(program, "transform", transform);
     SetUniform(program, "color", color);
     SetUniform(program, "glyphs", 0);
-    glBindTexture(GL_TEXTURE_2D, atlas);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    if (filter) {
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(filter));
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(filter));
+    }
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDisable(GL_CULL_FACE);  // text seen from behind (under a 3-D transform) still shows

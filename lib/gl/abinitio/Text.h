@@ -6,10 +6,16 @@
 // a missing or bad font file is reported by name and the default is used instead.
 // Strings are UTF-8 where they form valid sequences of code points up to 255, otherwise Latin-1 bytes;
 // anything outside the character set shows as '?', and '\n' starts a new line.
+// A string drawn again unchanged (the same text, no warp) is drawn from its own coverage texture,
+// composed once from the atlas on the CPU: one quad instead of two triangles per glyph, which is what
+// costs on a software rasteriser (llvmpipe sets up each triangle; 7,200 of them for 3,600 glyphs).
 #pragma once
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
+#include <vector>
 
 #include "abinitio/GLObjects.h"
 #include "abinitio/VecMat.h"
@@ -57,10 +63,31 @@ private:
         int width = 0, height = 0, left = 0, top = 0;  // bitmap size and bearing, pixels at pixelHeight
         float advance = 0;                             // pen advance, pixels at pixelHeight
         float u0 = 0, v0 = 0, u1 = 0, v1 = 0;          // atlas rectangle, v0 at the glyph's top
+        int ax = 0, ay = 0;                            // its top-left texel in the atlas
+    };
+    // A string's coverage, composed from the atlas at pixelHeight: texels [x0, x0 + width) x [y0, y0 +
+    // height) of text space at scale 1 (one texel of padding around the ink), and the pen's end.
+    struct CachedString {
+        Texture texture;  // none until the string is drawn a second time, or if it has no ink
+        int x0 = 0, y0 = 0, width = 0, height = 0;
+        float endX = 0, endY = 0;
+        bool composed = false;
+    };
+    // Hashes string keys without building a std::string for a look-up.
+    struct KeyHash {
+        using is_transparent = void;
+        size_t operator()(std::string_view s) const { return std::hash<std::string_view>()(s); }
     };
     bool Build(const std::string &fontFile, int pixelHeight, std::string *error);
     const Glyph &GlyphFor(unsigned code) const;
+    // The cached coverage of text, or nullptr the first time it is seen (it is then only noted).
+    const CachedString *Cached(std::string_view text);
+    // Composes the coverage texture of text into s.
+    void Compose(std::string_view text, CachedString &s) const;
     Glyph glyphs[256];
+    std::vector<uint8_t> atlasTexels;  // a CPU copy of the atlas, rows top-down, for Compose
+    bool wholePixels = false;  // advances and line height whole pixels: a cached string matches exactly
+    std::unordered_map<std::string, CachedString, KeyHash, std::equal_to<>> strings;
     std::string file;
     int pixelHeight = 0, atlasWidth = 0, atlasHeight = 0;
     float ascender = 0, descender = 0, lineHeight = 0;
@@ -74,6 +101,7 @@ private:
 struct TextStats {
     int atlasesBuilt = 0;
     int drawCalls = 0;
+    int stringsComposed = 0;  // strings given their own coverage texture (drawn unchanged a second time)
 };
 const TextStats &GetTextStats();
 

@@ -35,6 +35,17 @@ TEST(ReadMeshFile, StlUnweldedKeepsThreePointsAndTheNormalPerFacet) {
     EXPECT_NEAR(n.x, .57735f, 1e-4f);
     EXPECT_NEAR(n.y, .57735f, 1e-4f);
     EXPECT_NEAR(n.z, .57735f, 1e-4f);
+    // points only: the same points, and nothing else made
+    MeshData alone;
+    ASSERT_TRUE(
+        ReadMeshFile(stl, alone, {.standardize = false, .weldStl = false, .stlPointsOnly = true}, &error))
+        << error;
+    ASSERT_EQ(alone.points.size(), 12u);
+    for (size_t i = 0; i < 12; i++) EXPECT_TRUE(alone.points[i] == unwelded.points[i]) << i;
+    EXPECT_TRUE(alone.normals.empty() && alone.triangles.empty() && alone.uvs.empty());
+    EXPECT_FALSE(
+        ReadMeshFile(OutputDir() + "/no-such.stl", alone, {.weldStl = false, .stlPointsOnly = true}, &error));
+    EXPECT_NE(error.find("no-such.stl"), std::string::npos) << error;
     EXPECT_FALSE(ReadMeshFile(OutputDir() + "/no-such.stl", unwelded, {.weldStl = false}, &error));
     EXPECT_NE(error.find("no-such.stl"), std::string::npos) << error;
 }

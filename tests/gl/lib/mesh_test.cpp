@@ -129,6 +129,42 @@ TEST_F(MeshTest, StlIsWeldedAndDrawnFaceted) {
     EXPECT_GT(Lit(Draw(mesh, Translate(0, 0, -6) * RotateY(30))), 2000);
 }
 
+// An STL read as its points alone (what `abinitio view` does) is drawn with glDrawArrays and no index
+// buffer, and looks exactly as the welded, indexed mesh drawn faceted.
+TEST_F(MeshTest, StlTriangleSoupLooksAsTheWeldedMesh) {
+    std::filesystem::create_directories(OutputDir());
+    std::string file = OutputDir() + "/tetrahedron-soup.stl", error;
+    std::vector<vec3> points = {{1, 1, 1}, {-1, -1, 1}, {-1, 1, -1}, {1, -1, -1}};
+    std::vector<int3> triangles = {{0, 1, 3}, {0, 2, 1}, {0, 3, 2}, {1, 2, 3}};
+    ASSERT_TRUE(WriteSTL(file, points, triangles, true, &error)) << error;
+    Mesh welded, soup;
+    ASSERT_TRUE(welded.Read(file, &error)) << error;
+    MeshData data;
+    ASSERT_TRUE(ReadMeshFile(file, data, {.weldStl = false, .stlPointsOnly = true}, &error)) << error;
+    EXPECT_EQ(data.points.size(), 12u);
+    EXPECT_TRUE(data.normals.empty() && data.triangles.empty()) << "nothing but the points is made";
+    ASSERT_TRUE(soup.SetTriangleSoup(std::move(data.points)));
+    EXPECT_EQ(soup.TriangleCount(), 4u);
+    EXPECT_FALSE(soup.Empty());
+    EXPECT_EQ(soup.Ebo(), 0u) << "a soup needs no index buffer";
+    EXPECT_EQ(soup.Euler(), 2) << "welded for the count, as an indexed mesh is";
+    mat4 view = Translate(0, 0, -6) * RotateY(30);
+    Image a = Draw(welded, view), b = Draw(soup, view);
+    EXPECT_GT(Lit(b), 2000);
+    int differing = 0;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) differing += Distance(Pixel(a, x, y), Pixel(b, x, y)) > 2;
+    EXPECT_EQ(differing, 0);
+    soup.style.faceted = false;  // no normals to smooth with: still faceted
+    Image c = Draw(soup, view);
+    differing = 0;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) differing += Distance(Pixel(a, x, y), Pixel(c, x, y)) > 2;
+    EXPECT_EQ(differing, 0);
+    EXPECT_FALSE(soup.SetTriangleSoup({vec3(0, 0, 0), vec3(1, 0, 0)})) << "not a multiple of three";
+    EXPECT_TRUE(soup.Empty());
+}
+
 TEST_F(MeshTest, BadFilesAreReportedByNameAndDrawNothing) {
     std::string missing = "/nonexistent/folder/cow.obj", bad = OutputDir() + "/garbage-mesh.obj", error;
     std::filesystem::create_directories(OutputDir());
