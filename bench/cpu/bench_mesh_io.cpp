@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "Ratios.h"
+#include "abinitio/MeshFile.h"
 #include "abinitio/MeshIO.h"
 #include "abinitio/MeshTopology.h"
 #include "abinitio/ParseNumber.h"
@@ -196,6 +197,8 @@ void BM_ObjGridNumbers(benchmark::State &state) {
         auto parse = [&](int t) {
             std::vector<float> &floatsOut = floats[size_t(t)];
             std::vector<int> &intsOut = ints[size_t(t)];
+            size_t bytes = size_t(cuts[size_t(t) + 1] - cuts[size_t(t)]);  // no growing: room for the most
+            ReserveLarge(floatsOut, bytes / 9), ReserveLarge(intsOut, bytes / 4);
             for (const char *p = cuts[size_t(t)]; p < cuts[size_t(t) + 1];) {
                 bool face = p[0] == 'f';
                 bool numbers = p[0] == 'v' || face;

@@ -75,6 +75,38 @@ const char *meshPixelShader = R"(
     }
 )";
 
+// A triangle soup's shaders (SetTriangleSoup): the faceted branch of the mesh shader alone, with the one
+// varying it needs. A million-triangle STL spends its time setting up triangles, and each varying is
+// more per-triangle setup on a software rasteriser; the picture is the mesh shader's, faceted.
+const char *soupVertexShader = R"(
+    #version 410 core
+    layout(location = 0) in vec3 point;
+    out vec3 vPoint;
+    uniform mat4 modelview, persp;
+    void main() {
+        vPoint = (modelview * vec4(point, 1)).xyz;
+        gl_Position = persp * vec4(vPoint, 1);
+    }
+)";
+const char *soupPixelShader = R"(
+    #version 410 core
+    in vec3 vPoint;
+    out vec4 pColor;
+    uniform vec3 light, color;
+    uniform float amb, dif, spc, shininess;
+    uniform bool twoSided;
+    void main() {
+        vec3 N = normalize(cross(dFdx(vPoint), dFdy(vPoint)));  // faces the viewer on every triangle
+        if (!twoSided && !gl_FrontFacing) N = -N;               // one-sided: a back face points away
+        vec3 L = normalize(light - vPoint);
+        vec3 E = normalize(-vPoint);
+        vec3 R = reflect(-L, N);
+        float d = max(0, dot(N, L));
+        float s = d > 0 ? pow(max(0, dot(R, E)), shininess) : 0;
+        pColor = vec4(clamp(color * (amb + dif * d) + spc * s * vec3(1), 0, 1), 1);
+    }
+)";
+
 // Lower-case extension of a file name, with the dot ("" if none).
 std::string Extension(const std::string &name) {
     size_t dot = name.find_last_of('.'), slash = name.find_last_of("/\\");
@@ -123,6 +155,7 @@ void Mesh::Take(Mesh &other) noexcept {
     ebo = std::move(other.ebo);
     texture = std::move(other.texture);
     program = std::move(other.program);
+    soupProgram = std::move(other.soupProgram);
     parent = std::exchange(other.parent, nullptr);
     children = std::move(other.children);
     other.children.clear();
@@ -295,6 +328,7 @@ void Mesh::Display(const Camera &camera) const {
 
 void Mesh::Display(const mat4 &view, const mat4 &persp) const {
     if (TriangleCount() == 0 || !vao) return;
+    if (soup && !style.useCleaver) return DisplaySoup(view * toWorld, persp);
     if (!program) {
         program.Reset(LinkProgramViaCode(&meshVertexShader, &meshPixelShader));
         if (!program) return;
@@ -334,6 +368,38 @@ void Mesh::Display(const mat4 &view, const mat4 &persp) const {
         glDrawArrays(GL_TRIANGLES, 0, GLsizei(points.size()));
     else
         glDrawElements(GL_TRIANGLES, GLsizei(3 * triangles.size()), GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(0);
+    if (wasCulling)
+        glEnable(GL_CULL_FACE);
+    else
+        glDisable(GL_CULL_FACE);
+}
+
+void Mesh::DisplaySoup(const mat4 &modelview, const mat4 &persp) const {
+    if (!soupProgram) {
+        soupProgram.Reset(LinkProgramViaCode(&soupVertexShader, &soupPixelShader));
+        if (!soupProgram) return;
+    }
+    glUseProgram(soupProgram);
+    SetUniform(soupProgram, "modelview", modelview);
+    SetUniform(soupProgram, "persp", persp);
+    SetUniform(soupProgram, "light", style.light);
+    SetUniform(soupProgram, "color", style.color);
+    SetUniform(soupProgram, "amb", style.ambient);
+    SetUniform(soupProgram, "dif", style.diffuse);
+    SetUniform(soupProgram, "spc", style.specular);
+    SetUniform(soupProgram, "shininess", style.shininess);
+    SetUniform(soupProgram, "twoSided", style.twoSided);
+    GLboolean wasCulling = glIsEnabled(GL_CULL_FACE);
+    if (style.cullBackFaces) {
+        glFrontFace(GL_CCW);
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
+    vao.Bind();
+    glDrawArrays(GL_TRIANGLES, 0, GLsizei(points.size()));
     glBindVertexArray(0);
     if (wasCulling)
         glEnable(GL_CULL_FACE);

@@ -131,8 +131,11 @@ private:
     VertexArray vao;
     abinitio::Buffer vbo, ebo;
     Texture texture;
-    mutable Program program;  // the mesh shader, built on first Display
-    bool soup = false;        // points alone, three a triangle (SetTriangleSoup); triangles is empty
+    mutable Program program;      // the mesh shader, built on first Display
+    mutable Program soupProgram;  // the faceted-only shader of a triangle soup, built on its first Display
+    bool soup = false;            // points alone, three a triangle (SetTriangleSoup); triangles is empty
+    // Draws a triangle soup (no cleaver) with its own faceted shader.
+    void DisplaySoup(const mat4 &modelview, const mat4 &persp) const;
     // Takes other's contents, fixing the hierarchy links to point at this.
     void Take(Mesh &other) noexcept;
     // Removes this from its parent's children and clears children's parent pointers.
