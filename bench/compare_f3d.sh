@@ -6,10 +6,11 @@
 # falls on both alike; prints the medians and the ratio beside the goal (abinitio <= 0.5x f3d).
 # f3d needs an X display: it runs on one Xvfb started here for all runs, so Xvfb's own start-up
 # (which `xvfb-run -a f3d ...` would add to every run) is not counted against f3d.
-# usage: bench/compare_f3d.sh [N=5] [BUILD_DIR=build]
+# usage: bench/compare_f3d.sh [N=5] [BUILD_DIR=build] [MESHES="torus.stl torus.obj"]
 set -euo pipefail
 runs=${1:-5}
 build=${2:-build}
+meshes=${3:-torus.stl torus.obj}
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 
@@ -68,7 +69,7 @@ echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "runs: $runs of each, alternating; medians in seconds, by the clock and in CPU time (user + system);"
 echo "ratios: the median of the runs' ratios (abinitio / the f3d run beside it), and their range"
-for mesh in torus.stl torus.obj; do
+for mesh in $meshes; do
     ours=() theirs=() oursCpu=() theirsCpu=()
     for _ in $(seq "$runs"); do
         read -r wall cpu < <(seconds "$build/abinitio" view "$work/$mesh" --out "$work/ours.png" --size 512x512)

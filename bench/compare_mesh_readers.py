@@ -84,7 +84,7 @@ def main():
                 return statistics.median(rs), rs[0], rs[-1]
             r, lo, hi = per_round(value)
             line = "  %-22s / %-22s %-12s %5.2f (%.2f-%.2f)" % (ours, peer, value, r, lo, hi)
-            if value == "real_time":
+            if value == "real_time" and peer != "rapidobj":  # its parsing threads are not in its CPU time
                 line += "  cpu %5.2f (%.2f-%.2f)" % per_round("cpu_time")
             print(line + "  (goal <= %.2f: %s)" % (goal, "met" if r <= goal else "NOT met"))
     print("load average after: %s" % " ".join(open("/proc/loadavg").read().split()[:3]))

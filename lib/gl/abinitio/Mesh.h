@@ -1,7 +1,9 @@
 // Mesh.h: a triangle mesh read from an OBJ or STL file and drawn with its own GPU buffers (book ch. 15,
 // secs 15.1-15.5; the Mesh class of the book's library, used again in chs. 19, 20 and 22).
 // A Mesh owns one VAO, one VBO (all points, then all normals, then all uvs, as the book lays it out)
-// and one EBO of triangles; it is move-only, so a copy can never delete those objects twice.
+// and one EBO of triangles; it is move-only, so a copy can never delete those objects twice. A triangle
+// soup (SetTriangleSoup: an unwelded STL, every three points a triangle) has its points alone, no EBO,
+// and is drawn with glDrawArrays by a faceted-only shader.
 // Drawing uses the mesh shader: Phong lighting in eye space with normals transformed by the normal
 // matrix (the inverse transpose, correct under non-uniform scale), optionally faceted from dFdx/dFdy
 // (sec 15.3, no duplicated vertices), two-sided, textured through uvs, cleaved by a plane, and with

@@ -458,11 +458,18 @@ vec2 Font::Draw(std::string_view text, const mat4 &transform, vec3 color, float 
         if (cached->width == 0) return pen;  // no ink
         float x0 = cached->x0 * scale, y0 = cached->y0 * scale;
         float x1 = x0 + cached->width * scale, y1 = y0 + cached->height * scale;
+        filter = TexelsOnPixels(transform, scale, x0, y0) ? GL_NEAREST : GL_LINEAR;
+        // sampled texel for pixel, the ring of empty texels around the ink is not needed: a tenth fewer
+        // pixels
+        float u0 = 0, v0 = 0, u1 = 1, v1 = 1;
+        if (filter == GL_NEAREST) {
+            u0 = 1.f / cached->width, u1 = 1 - u0, v0 = 1.f / cached->height, v1 = 1 - v0;
+            x0 += scale, y0 += scale, x1 -= scale, y1 -= scale;
+        }
         vec2 p[4] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-        vec2 uv[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+        vec2 uv[4] = {{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}};
         for (int i : {0, 1, 2, 0, 2, 3}) vertices.push_back({vec3(p[i].x, p[i].y, 0), uv[i]});
         texture = cached->texture;
-        filter = TexelsOnPixels(transform, scale, x0, y0) ? GL_NEAREST : GL_LINEAR;
     }
     if (vertices.empty()) vertices.reserve(text.size() * 6);
     ForEachCode(vertices.empty() ? text : std::string_view(), [&](unsigned code) {
