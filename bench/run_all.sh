@@ -17,9 +17,14 @@ cmake --build "$build" --target bench_cpu bench_gl abinitio gen_view_meshes >/de
 python3 bench/make_meshes.py "$build/bench_meshes"
 echo "== mesh readers (bench/compare_mesh_readers.py --rounds $runs)"
 python3 bench/compare_mesh_readers.py --bench "$build/bench/bench_cpu" --rounds "$runs"
+echo "== the OBJ grid's numbers alone on 1 and 2 threads (what a chunked parse could gain; 3 runs)"
+for _ in 1 2 3; do
+    "$build/bench/bench_cpu" --benchmark_filter=BM_ObjGridNumbers 2>/dev/null |
+        sed -E 's/\x1b\[[0-9;]*m//g; s/ +/ /g' | grep -aE '^BM_'
+done
 echo "== view beside f3d (bench/compare_f3d.sh $runs)"
 bench/compare_f3d.sh "$runs" "$build"
 echo "== text beside the book's way (bench_gl TextFrame; ours_x = the book's time / ours, median of pairs)"
-"$build/bench/bench_gl" --benchmark_filter=TextFrame --benchmark_color=false 2>/dev/null |
-    grep -E '^TextFrame' | sed -E 's/ +/ /g'
+"$build/bench/bench_gl" --benchmark_filter=TextFrame 2>/dev/null | sed -E 's/\x1b\[[0-9;]*m//g; s/ +/ /g' |
+    grep -E '^TextFrame'
 echo "== load average: $(cut -d' ' -f1-3 /proc/loadavg); took $(($(date +%s) - start)) s"
