@@ -3,7 +3,7 @@
 # beside fast_obj, rapidobj, tinyobjloader and malloc+fread (fresh processes, alternating), `abinitio
 # view` beside f3d, and text beside the book's way. Builds what it needs, writes the mesh files once into
 # BUILD_DIR/bench_meshes, and prints the load average before and after (the ratios mean most on a quiet
-# machine). About 10 minutes on a quiet 2-core machine with N=5.
+# machine). N=1 took 3.3 minutes on the loaded 2-core machine; N=5 about four times that.
 # usage: bench/run_all.sh [N=5] [BUILD_DIR=build]
 set -euo pipefail
 runs=${1:-5}
