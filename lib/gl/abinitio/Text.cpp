@@ -378,22 +378,23 @@ void Font::Compose(std::string_view text, CachedString &s) const {
     });
     s.endX = penX, s.endY = penY;
     if (placed.empty()) return;
-    // one texel of nothing around the ink, as the atlas has between glyphs, so filtering at the edges
-    // sees the same zeros
-    x0--, y0--, x1++, y1++;
     s.x0 = x0, s.y0 = y0, s.width = x1 - x0, s.height = y1 - y0;
     GLint maxSize = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
     if (s.width > maxSize || s.height > maxSize) return;  // drawn glyph by glyph instead
-    // texel row j (bottom-up, as GL stores it) covers text-space y in [y0 + j, y0 + j + 1]; overlapping
-    // glyphs combine as blending them one after another would: a + b - ab
+    // texel row j (bottom-up, as GL stores it) covers text-space y in [y0 + j, y0 + j + 1]. Where two
+    // glyphs' ink overlaps, blending them one after another rounds differently from any one coverage
+    // value, so such a string is left to be drawn glyph by glyph: a cached string must look exactly
+    // as it did the first time (a still picture must not change from frame to frame).
     std::vector<uint8_t> texels(size_t(s.width) * size_t(s.height), 0);
     for (const Placed &p : placed)
         for (int r = 0; r < p.g->height; r++) {
             const uint8_t *src = &atlasTexels[size_t(p.g->ay + r) * size_t(atlasWidth) + size_t(p.g->ax)];
             uint8_t *dst = &texels[size_t(p.top - r - 1 - y0) * size_t(s.width) + size_t(p.x - x0)];
-            for (int c = 0; c < p.g->width; c++)
-                dst[c] = uint8_t(dst[c] + src[c] - (dst[c] * src[c] + 127) / 255);
+            for (int c = 0; c < p.g->width; c++) {
+                if (dst[c] && src[c]) return;  // overlapping ink: no texture
+                dst[c] |= src[c];
+            }
         }
     GLint activeUnit = 0, bound = 0, alignment = 4;
     glGetIntegerv(GL_ACTIVE_TEXTURE, &activeUnit);
@@ -406,8 +407,8 @@ void Font::Compose(std::string_view text, CachedString &s) const {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, s.width, s.height, 0, GL_RED, GL_UNSIGNED_BYTE, texels.data());
     glPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     glBindTexture(GL_TEXTURE_2D, GLuint(bound));
@@ -420,7 +421,7 @@ namespace {
 
 // True if transform, with a texel `scale` units of text space, puts one texel on one pixel of the
 // current viewport, unrotated, and text-space point (x, y) on a pixel corner: then filtering only
-// reproduces the texels, and nearest sampling (cheaper on a software rasteriser) gives the same picture.
+// reproduces the texels, and a cached string sampled nearest gives the glyphs' picture exactly.
 bool TexelsOnPixels(const mat4 &transform, float scale, float x, float y) {
     GLint v[4] = {0, 0, 0, 0};
     glGetIntegerv(GL_VIEWPORT, v);
@@ -450,22 +451,17 @@ vec2 Font::Draw(std::string_view text, const mat4 &transform, vec3 color, float 
     std::vector<Vertex> vertices;
     float scale = size / pixelHeight;
     GLuint texture = atlas;
-    GLenum filter = 0;  // set for a cached string's texture: nearest where texels land on pixels
     vec2 pen(0, 0);
-    const CachedString *cached = !warp && wholePixels ? Cached(text) : nullptr;
+    // Only text whose texels land on pixels is cached: there the string's texture, sampled nearest,
+    // gives exactly the picture its glyphs give (filtering between pixels would not).
+    const CachedString *cached =
+        !warp && wholePixels && TexelsOnPixels(transform, scale, 0, 0) ? Cached(text) : nullptr;
     if (cached && (cached->texture || cached->width == 0)) {
         pen = vec2(cached->endX, cached->endY) * scale;
         if (cached->width == 0) return pen;  // no ink
         float x0 = cached->x0 * scale, y0 = cached->y0 * scale;
         float x1 = x0 + cached->width * scale, y1 = y0 + cached->height * scale;
-        filter = TexelsOnPixels(transform, scale, x0, y0) ? GL_NEAREST : GL_LINEAR;
-        // sampled texel for pixel, the ring of empty texels around the ink is not needed: a tenth fewer
-        // pixels
-        float u0 = 0, v0 = 0, u1 = 1, v1 = 1;
-        if (filter == GL_NEAREST) {
-            u0 = 1.f / cached->width, u1 = 1 - u0, v0 = 1.f / cached->height, v1 = 1 - v0;
-            x0 += scale, y0 += scale, x1 -= scale, y1 -= scale;
-        }
+        float u0 = 0, u1 = 1, v0 = 0, v1 = 1;
         vec2 p[4] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
         vec2 uv[4] = {{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}};
         for (int i : {0, 1, 2, 0, 2, 3}) vertices.push_back({vec3(p[i].x, p[i].y, 0), uv[i]});
@@ -523,10 +519,6 @@ vec2 Font::Draw(std::string_view text, const mat4 &transform, vec3 color, float 
     SetUniform(program, "color", color);
     SetUniform(program, "glyphs", 0);
     glBindTexture(GL_TEXTURE_2D, texture);
-    if (filter) {
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(filter));
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(filter));
-    }
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDisable(GL_CULL_FACE);  // text seen from behind (under a 3-D transform) still shows

@@ -6,9 +6,10 @@
 // a missing or bad font file is reported by name and the default is used instead.
 // Strings are UTF-8 where they form valid sequences of code points up to 255, otherwise Latin-1 bytes;
 // anything outside the character set shows as '?', and '\n' starts a new line.
-// A string drawn again unchanged (the same text, no warp) is drawn from its own coverage texture,
-// composed once from the atlas on the CPU: one quad instead of two triangles per glyph, which is what
-// costs on a software rasteriser (llvmpipe sets up each triangle; 7,200 of them for 3,600 glyphs).
+// A string drawn again unchanged (the same text, no warp, its texels on whole pixels as screen text
+// at a whole-pixel position has them) is drawn from its own coverage texture, composed once from the
+// atlas on the CPU: one quad instead of two triangles per glyph, which is what costs on a software
+// rasteriser (llvmpipe sets up each triangle; 7,200 of them for 3,600 glyphs), and the same pixels.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -66,9 +67,9 @@ private:
         int ax = 0, ay = 0;                            // its top-left texel in the atlas
     };
     // A string's coverage, composed from the atlas at pixelHeight: texels [x0, x0 + width) x [y0, y0 +
-    // height) of text space at scale 1 (one texel of padding around the ink), and the pen's end.
+    // height) of text space at scale 1 (the box around its ink), and the pen's end.
     struct CachedString {
-        Texture texture;  // none until the string is drawn a second time, or if it has no ink
+        Texture texture;  // none until drawn a second time, nor if it has no ink or overlapping glyphs
         int x0 = 0, y0 = 0, width = 0, height = 0;
         float endX = 0, endY = 0;
         bool composed = false;

@@ -130,61 +130,51 @@ TEST_F(TextTest, OneAtlasPerSizeAndOneDrawCallPerString) {
     EXPECT_EQ(&GetFont(27.2f), &font) << "sizes that round alike share an atlas";
 }
 
-// A string drawn a second time unchanged comes from its own coverage texture: one quad, and the same
-// picture as its glyphs drawn one by one (exactly where it lands on whole pixels; within filtering's
-// reach of the glyph edges elsewhere, and under a rotation).
+// A string drawn a second time unchanged at a whole-pixel position comes from its own coverage texture:
+// one quad, and exactly the picture of its glyphs drawn one by one (a still picture must not change
+// from frame to frame). Between pixels, or rotated, it is drawn glyph by glyph each time.
 TEST_F(TextTest, StringDrawnAgainComesFromItsOwnTextureAndLooksTheSame) {
-    const char *text = "AVAW fjord, gyp! {Tj} 0123";
     struct Place {
         float x, y;
         mat4 transform;
-        int tolerance, allowed;  // per channel; how many pixels may differ by more
+        bool cached;
     };
     mat4 screen = ScreenMode(width, height);
     const Place places[] = {
-        {20, 60, screen, 2, 0},          // whole pixels
-        {20.3f, 60.6f, screen, 2, 600},  // between pixels
-        {0, 0, screen * Translate(240, 20, 0) * RotateZ(30) * Translate(-120, 0, 0), 2, 900},  // rotated
+        {20, 60, screen, true},         // whole pixels
+        {20.3f, 60.6f, screen, false},  // between pixels
+        {0, 0, screen * Translate(240, 20, 0) * RotateZ(30) * Translate(-120, 0, 0), false},  // rotated
     };
     for (const Place &p : places) {
-        std::string s = std::string(text) + " " + std::to_string(&p - places);  // a fresh string per place
-        auto draw = [&] {
+        std::string s = "AVAW ford, gyp! {Tj} 0123 " + std::to_string(&p - places);  // a fresh string each
+        auto draw = [&](GLuint &primitives) {
             Clear();
+            GLuint query = 0;
+            glGenQueries(1, &query);
+            glBeginQuery(GL_PRIMITIVES_GENERATED, query);
             GetFont(27).Draw(s, p.transform * Translate(p.x, p.y, 0), vec3(1, 1, 1), 27);
+            glEndQuery(GL_PRIMITIVES_GENERATED);
+            glGetQueryObjectuiv(query, GL_QUERY_RESULT, &primitives);
+            glDeleteQueries(1, &query);
             return target.Read();
         };
         TextStats before = GetTextStats();
-        GLuint query = 0;
-        glGenQueries(1, &query);
-        glBeginQuery(GL_PRIMITIVES_GENERATED, query);
-        Image glyphs = draw();
-        glEndQuery(GL_PRIMITIVES_GENERATED);
         GLuint first = 0, second = 0;
-        glGetQueryObjectuiv(query, GL_QUERY_RESULT, &first);
+        Image glyphs = draw(first);
         EXPECT_EQ(GetTextStats().stringsComposed, before.stringsComposed) << "noted, not composed, at first";
-        glBeginQuery(GL_PRIMITIVES_GENERATED, query);
-        Image cached = draw();
-        glEndQuery(GL_PRIMITIVES_GENERATED);
-        glGetQueryObjectuiv(query, GL_QUERY_RESULT, &second);
-        glDeleteQueries(1, &query);
-        EXPECT_EQ(GetTextStats().stringsComposed, before.stringsComposed + 1) << s;
+        Image again = draw(second);
+        EXPECT_EQ(GetTextStats().stringsComposed, before.stringsComposed + (p.cached ? 1 : 0)) << s;
         EXPECT_EQ(GetTextStats().drawCalls, before.drawCalls + 2) << "one draw call each time";
         EXPECT_GT(first, 40u) << "two triangles per glyph the first time";
-        EXPECT_EQ(second, 2u) << "one quad the second time";
-        int differing = 0, worst = 0;
+        EXPECT_EQ(second, p.cached ? 2u : first) << s;
+        int differing = 0;
         for (int y = 0; y < height; y++)
             for (int x = 0; x < width; x++) {
-                Rgb a = Pixel(glyphs, x, y), b = Pixel(cached, x, y);
-                int d = std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
-                differing += d > p.tolerance, worst = std::max(worst, d);
+                Rgb a = Pixel(glyphs, x, y), b = Pixel(again, x, y);
+                differing += a.r != b.r || a.g != b.g || a.b != b.b;
             }
-        EXPECT_LE(differing, p.allowed) << s << " (worst difference " << worst << ")";
-        Ink a = FindInk(glyphs), b = FindInk(cached);
-        EXPECT_NEAR(b.count, a.count, a.count / 20 + 2) << s;
-        EXPECT_NEAR(b.x0, a.x0, 1) << s;
-        EXPECT_NEAR(b.x1, a.x1, 1) << s;
-        EXPECT_NEAR(b.y0, a.y0, 1) << s;
-        EXPECT_NEAR(b.y1, a.y1, 1) << s;
+        EXPECT_EQ(differing, 0) << s;
+        EXPECT_GT(FindInk(again).count, 300) << s;
     }
 }
 
