@@ -304,7 +304,7 @@ bool Font::Build(const std::string &fontFile, int height, std::string *error) {
     file = fontFile, pixelHeight = height, atlasWidth = w, atlasHeight = h;
     ascender = asc, descender = desc, lineHeight = line;
     atlasTexels = std::move(texels);
-    strings.clear();
+    strings.clear(), cachedTexels = 0;
     // Hinted fonts advance by whole pixels; only then does a composed string match the glyphs drawn one
     // by one (pixel for pixel where they do not overlap), so only then are strings cached.
     wholePixels = line == std::floor(line);
@@ -340,20 +340,18 @@ vec2 Font::Draw(std::string_view text, float x, float y, int width, int height, 
 }
 
 const Font::CachedString *Font::Cached(std::string_view text) {
-    constexpr size_t kMostStrings = 4096;  // then the cache starts afresh (labels that keep changing)
+    // then the cache starts afresh (labels that keep changing): at most about 4 MB of textures
+    constexpr size_t kMostStrings = 4096, kMostTexels = 4 << 20;
     auto it = strings.find(text);
-    if (it == strings.end()) {
-        if (strings.size() >= kMostStrings) strings.clear();
-        strings.emplace(std::string(text), CachedString());
-        return nullptr;
-    }
-    CachedString &s = it->second;
-    if (!s.composed) Compose(text, s);
+    if (it != strings.end()) return &it->second;
+    if (strings.size() >= kMostStrings || cachedTexels >= kMostTexels) strings.clear(), cachedTexels = 0;
+    CachedString &s = strings.emplace(std::string(text), CachedString()).first->second;
+    Compose(text, s);
+    cachedTexels += size_t(s.width) * size_t(s.height);
     return &s;
 }
 
 void Font::Compose(std::string_view text, CachedString &s) const {
-    s.composed = true;
     // the glyphs' top-left corners in text space at scale 1 (y up), and the box around their ink
     struct Placed {
         const Glyph *g;
@@ -382,19 +380,16 @@ void Font::Compose(std::string_view text, CachedString &s) const {
     GLint maxSize = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
     if (s.width > maxSize || s.height > maxSize) return;  // drawn glyph by glyph instead
-    // texel row j (bottom-up, as GL stores it) covers text-space y in [y0 + j, y0 + j + 1]. Where two
-    // glyphs' ink overlaps, blending them one after another rounds differently from any one coverage
-    // value, so such a string is left to be drawn glyph by glyph: a cached string must look exactly
-    // as it did the first time (a still picture must not change from frame to frame).
+    // texel row j (bottom-up, as GL stores it) covers text-space y in [y0 + j, y0 + j + 1]; where two
+    // glyphs' ink overlaps it combines as blending one after the other would, a + b - ab (to within a
+    // level of rounding: such a string is always drawn from its texture, so its frames never differ)
     std::vector<uint8_t> texels(size_t(s.width) * size_t(s.height), 0);
     for (const Placed &p : placed)
         for (int r = 0; r < p.g->height; r++) {
             const uint8_t *src = &atlasTexels[size_t(p.g->ay + r) * size_t(atlasWidth) + size_t(p.g->ax)];
             uint8_t *dst = &texels[size_t(p.top - r - 1 - y0) * size_t(s.width) + size_t(p.x - x0)];
-            for (int c = 0; c < p.g->width; c++) {
-                if (dst[c] && src[c]) return;  // overlapping ink: no texture
-                dst[c] |= src[c];
-            }
+            for (int c = 0; c < p.g->width; c++)
+                dst[c] = uint8_t(dst[c] + src[c] - (dst[c] * src[c] + 127) / 255);
         }
     GLint activeUnit = 0, bound = 0, alignment = 4;
     glGetIntegerv(GL_ACTIVE_TEXTURE, &activeUnit);
@@ -453,7 +448,8 @@ vec2 Font::Draw(std::string_view text, const mat4 &transform, vec3 color, float 
     GLuint texture = atlas;
     vec2 pen(0, 0);
     // Only text whose texels land on pixels is cached: there the string's texture, sampled nearest,
-    // gives exactly the picture its glyphs give (filtering between pixels would not).
+    // gives the picture its glyphs give (filtering between pixels would not), to within a level of
+    // rounding where two glyphs' ink overlaps.
     const CachedString *cached =
         !warp && wholePixels && TexelsOnPixels(transform, scale, 0, 0) ? Cached(text) : nullptr;
     if (cached && (cached->texture || cached->width == 0)) {

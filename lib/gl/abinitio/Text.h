@@ -6,10 +6,10 @@
 // a missing or bad font file is reported by name and the default is used instead.
 // Strings are UTF-8 where they form valid sequences of code points up to 255, otherwise Latin-1 bytes;
 // anything outside the character set shows as '?', and '\n' starts a new line.
-// A string drawn again unchanged (the same text, no warp, its texels on whole pixels as screen text
-// at a whole-pixel position has them) is drawn from its own coverage texture, composed once from the
-// atlas on the CPU: one quad instead of two triangles per glyph, which is what costs on a software
-// rasteriser (llvmpipe sets up each triangle; 7,200 of them for 3,600 glyphs), and the same pixels.
+// A string at whole pixels (its texels on pixels, as screen text at a whole-pixel position has them;
+// no warp) is drawn from its own coverage texture, composed from the atlas on the CPU when first seen
+// and kept: one quad instead of two triangles per glyph, which is what costs on a software rasteriser
+// (llvmpipe sets up each triangle; 7,200 of them for 3,600 glyphs), and the glyphs' own pixels.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -69,10 +69,9 @@ private:
     // A string's coverage, composed from the atlas at pixelHeight: texels [x0, x0 + width) x [y0, y0 +
     // height) of text space at scale 1 (the box around its ink), and the pen's end.
     struct CachedString {
-        Texture texture;  // none until drawn a second time, nor if it has no ink or overlapping glyphs
+        Texture texture;  // none if it has no ink (or is too big for GL)
         int x0 = 0, y0 = 0, width = 0, height = 0;
         float endX = 0, endY = 0;
-        bool composed = false;
     };
     // Hashes string keys without building a std::string for a look-up.
     struct KeyHash {
@@ -81,7 +80,7 @@ private:
     };
     bool Build(const std::string &fontFile, int pixelHeight, std::string *error);
     const Glyph &GlyphFor(unsigned code) const;
-    // The cached coverage of text, or nullptr the first time it is seen (it is then only noted).
+    // The cached coverage of text, composed when first asked for.
     const CachedString *Cached(std::string_view text);
     // Composes the coverage texture of text into s.
     void Compose(std::string_view text, CachedString &s) const;
@@ -89,6 +88,7 @@ private:
     std::vector<uint8_t> atlasTexels;  // a CPU copy of the atlas, rows top-down, for Compose
     bool wholePixels = false;  // advances and line height whole pixels: a cached string matches exactly
     std::unordered_map<std::string, CachedString, KeyHash, std::equal_to<>> strings;
+    size_t cachedTexels = 0;  // in strings' textures
     std::string file;
     int pixelHeight = 0, atlasWidth = 0, atlasHeight = 0;
     float ascender = 0, descender = 0, lineHeight = 0;
@@ -102,7 +102,7 @@ private:
 struct TextStats {
     int atlasesBuilt = 0;
     int drawCalls = 0;
-    int stringsComposed = 0;  // strings given their own coverage texture (drawn unchanged a second time)
+    int stringsComposed = 0;  // strings given their own coverage texture (drawn at whole pixels)
 };
 const TextStats &GetTextStats();
 

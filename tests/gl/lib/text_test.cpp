@@ -106,23 +106,28 @@ TEST_F(TextTest, WidthsAddUpWithoutKerning) {
     EXPECT_NEAR(TextWidth("Hi\nHello", 20), TextWidth("Hello", 20), .01f) << "the widest line";
 }
 
-// One atlas per font and size, and one draw call (two triangles per visible glyph) per string.
+// One atlas per font and size, and one draw call (two triangles per visible glyph, between pixels;
+// one quad at whole pixels, from the string's own texture) per string.
 TEST_F(TextTest, OneAtlasPerSizeAndOneDrawCallPerString) {
     RenderText(10, 10, vec3(1, 1, 1), 27, "warm up");  // the 27-pixel atlas is built here, if not before
     TextStats before = GetTextStats();
     GLuint query = 0;
     glGenQueries(1, &query);
     glBeginQuery(GL_PRIMITIVES_GENERATED, query);
-    RenderText(10, 40, vec3(1, 1, 1), 27, "HHHH H");
+    RenderText(10.5f, 40, vec3(1, 1, 1), 27, "HHHH H");
     glEndQuery(GL_PRIMITIVES_GENERATED);
-    GLuint primitives = 0;
+    GLuint primitives = 0, wholePixels = 0;
     glGetQueryObjectuiv(query, GL_QUERY_RESULT, &primitives);
-    glDeleteQueries(1, &query);
+    glBeginQuery(GL_PRIMITIVES_GENERATED, query);
     RenderText(10, 80, vec3(1, 1, 1), 27, "%s number %d", "another string,", 2);
+    glEndQuery(GL_PRIMITIVES_GENERATED);
+    glGetQueryObjectuiv(query, GL_QUERY_RESULT, &wholePixels);
+    glDeleteQueries(1, &query);
     TextStats after = GetTextStats();
     EXPECT_EQ(after.atlasesBuilt, before.atlasesBuilt) << "the atlas is built once";
     EXPECT_EQ(after.drawCalls, before.drawCalls + 2) << "one draw call per string";
     EXPECT_EQ(primitives, 10u) << "5 glyph quads (the space has none)";
+    EXPECT_EQ(wholePixels, 2u) << "one quad of the string's own texture";
     Font &font = GetFont(27);
     EXPECT_TRUE(font.Atlas());
     EXPECT_EQ(font.PixelHeight(), 27);
@@ -130,10 +135,11 @@ TEST_F(TextTest, OneAtlasPerSizeAndOneDrawCallPerString) {
     EXPECT_EQ(&GetFont(27.2f), &font) << "sizes that round alike share an atlas";
 }
 
-// A string drawn a second time unchanged at a whole-pixel position comes from its own coverage texture:
-// one quad, and exactly the picture of its glyphs drawn one by one (a still picture must not change
-// from frame to frame). Between pixels, or rotated, it is drawn glyph by glyph each time.
-TEST_F(TextTest, StringDrawnAgainComesFromItsOwnTextureAndLooksTheSame) {
+// A string at a whole-pixel position comes from its own coverage texture, composed when first seen:
+// one quad, the same every time, and the picture of its glyphs drawn one by one (which a warp, even
+// one that changes nothing, asks for) to within a level where glyphs' ink overlaps. Between pixels, or
+// rotated, it is drawn glyph by glyph.
+TEST_F(TextTest, StringAtWholePixelsComesFromItsOwnTextureAndLooksTheSame) {
     struct Place {
         float x, y;
         mat4 transform;
@@ -145,36 +151,42 @@ TEST_F(TextTest, StringDrawnAgainComesFromItsOwnTextureAndLooksTheSame) {
         {20.3f, 60.6f, screen, false},  // between pixels
         {0, 0, screen * Translate(240, 20, 0) * RotateZ(30) * Translate(-120, 0, 0), false},  // rotated
     };
+    auto unchanged = [](vec2 p) { return vec3(p.x, p.y, 0); };
     for (const Place &p : places) {
-        std::string s = "AVAW ford, gyp! {Tj} 0123 " + std::to_string(&p - places);  // a fresh string each
-        auto draw = [&](GLuint &primitives) {
+        std::string s = "AVAW ford, gyp! {Tj} fj 0123 " + std::to_string(&p - places);  // fresh each time
+        auto draw = [&](GLuint &primitives, bool warped) {
             Clear();
             GLuint query = 0;
             glGenQueries(1, &query);
             glBeginQuery(GL_PRIMITIVES_GENERATED, query);
-            GetFont(27).Draw(s, p.transform * Translate(p.x, p.y, 0), vec3(1, 1, 1), 27);
+            mat4 t = p.transform * Translate(p.x, p.y, 0);
+            if (warped)
+                GetFont(27).Draw(s, t, vec3(1, 1, 1), 27, unchanged);
+            else
+                GetFont(27).Draw(s, t, vec3(1, 1, 1), 27);
             glEndQuery(GL_PRIMITIVES_GENERATED);
             glGetQueryObjectuiv(query, GL_QUERY_RESULT, &primitives);
             glDeleteQueries(1, &query);
             return target.Read();
         };
         TextStats before = GetTextStats();
-        GLuint first = 0, second = 0;
-        Image glyphs = draw(first);
-        EXPECT_EQ(GetTextStats().stringsComposed, before.stringsComposed) << "noted, not composed, at first";
-        Image again = draw(second);
+        GLuint glyphCount = 0, first = 0, second = 0;
+        Image glyphs = draw(glyphCount, true), once = draw(first, false), again = draw(second, false);
         EXPECT_EQ(GetTextStats().stringsComposed, before.stringsComposed + (p.cached ? 1 : 0)) << s;
-        EXPECT_EQ(GetTextStats().drawCalls, before.drawCalls + 2) << "one draw call each time";
-        EXPECT_GT(first, 40u) << "two triangles per glyph the first time";
-        EXPECT_EQ(second, p.cached ? 2u : first) << s;
-        int differing = 0;
+        EXPECT_EQ(GetTextStats().drawCalls, before.drawCalls + 3) << "one draw call each time";
+        EXPECT_GT(glyphCount, 40u) << "two triangles per glyph";
+        EXPECT_EQ(first, p.cached ? 2u : glyphCount) << s;
+        EXPECT_EQ(second, first) << s;
+        int differing = 0, unequal = 0;
         for (int y = 0; y < height; y++)
             for (int x = 0; x < width; x++) {
-                Rgb a = Pixel(glyphs, x, y), b = Pixel(again, x, y);
-                differing += a.r != b.r || a.g != b.g || a.b != b.b;
+                Rgb a = Pixel(glyphs, x, y), b = Pixel(once, x, y), c = Pixel(again, x, y);
+                differing += std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)}) > 1;
+                unequal += b.r != c.r || b.g != c.g || b.b != c.b;
             }
         EXPECT_EQ(differing, 0) << s;
-        EXPECT_GT(FindInk(again).count, 300) << s;
+        EXPECT_EQ(unequal, 0) << s << ": drawn twice, it must not change";
+        EXPECT_GT(FindInk(once).count, 300) << s;
     }
 }
 
