@@ -7,8 +7,8 @@
 // faster ours is: the median of the pairs' ratios) and the goal (at least 10).
 // The first argument is the number of strings per frame: 40 (a RenderText per line) or 1 (one string
 // with '\n' between the lines, so one draw call for the frame). The second is 1 when the text changes
-// every frame (a frame number starts each line), so that ours can never draw a string it has drawn
-// before from that string's cached texture: the glyph-by-glyph path, ours at its slowest.
+// every frame (a frame number starts each line), so that every string ours draws is new: each frame
+// composes 40 new string textures, ours at its slowest.
 // Run: build/bench/bench_gl --benchmark_filter=Text
 #include <benchmark/benchmark.h>
 #include <ft2build.h>
