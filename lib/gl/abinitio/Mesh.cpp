@@ -75,6 +75,38 @@ const char *meshPixelShader = R"(
     }
 )";
 
+// A triangle soup's shaders (SetTriangleSoup): the faceted branch of the mesh shader alone, with the one
+// varying it needs. A million-triangle STL spends its time setting up triangles, and each varying is
+// more per-triangle setup on a software rasteriser; the picture is the mesh shader's, faceted.
+const char *soupVertexShader = R"(
+    #version 410 core
+    layout(location = 0) in vec3 point;
+    out vec3 vPoint;
+    uniform mat4 modelview, persp;
+    void main() {
+        vPoint = (modelview * vec4(point, 1)).xyz;
+        gl_Position = persp * vec4(vPoint, 1);
+    }
+)";
+const char *soupPixelShader = R"(
+    #version 410 core
+    in vec3 vPoint;
+    out vec4 pColor;
+    uniform vec3 light, color;
+    uniform float amb, dif, spc, shininess;
+    uniform bool twoSided;
+    void main() {
+        vec3 N = normalize(cross(dFdx(vPoint), dFdy(vPoint)));  // faces the viewer on every triangle
+        if (!twoSided && !gl_FrontFacing) N = -N;               // one-sided: a back face points away
+        vec3 L = normalize(light - vPoint);
+        vec3 E = normalize(-vPoint);
+        vec3 R = reflect(-L, N);
+        float d = max(0, dot(N, L));
+        float s = d > 0 ? pow(max(0, dot(R, E)), shininess) : 0;
+        pColor = vec4(clamp(color * (amb + dif * d) + spc * s * vec3(1), 0, 1), 1);
+    }
+)";
+
 // Lower-case extension of a file name, with the dot ("" if none).
 std::string Extension(const std::string &name) {
     size_t dot = name.find_last_of('.'), slash = name.find_last_of("/\\");
@@ -117,11 +149,15 @@ void Mesh::Take(Mesh &other) noexcept {
     toWorld = other.toWorld;
     wrtParent = other.wrtParent;
     style = other.style;
+    soup = std::exchange(other.soup, false);
+    pinnedData = std::exchange(other.pinnedData, nullptr);  // the vector's memory moves with it
+    pinnedCount = std::exchange(other.pinnedCount, 0);
     vao = std::move(other.vao);
     vbo = std::move(other.vbo);
     ebo = std::move(other.ebo);
     texture = std::move(other.texture);
     program = std::move(other.program);
+    soupProgram = std::move(other.soupProgram);
     parent = std::exchange(other.parent, nullptr);
     children = std::move(other.children);
     other.children.clear();
@@ -149,6 +185,13 @@ bool ReadMeshFile(const std::string &filename, MeshData &data, const MeshReadOpt
         if (!ReadAsciiObj(filename, m, &why)) return Report(why, error), false;
     } else if (ext == ".stl" && options.weldStl) {
         if (!ReadSTL(filename, m.points, m.triangles, &why)) return Report(why, error), false;
+    } else if (ext == ".stl" && options.stlPointsOnly) {
+        if (!ReadSTLPoints(filename, m.points, &why)) return Report(why, error), false;
+        if (m.points.empty()) return Report(filename + ": no triangles", error), false;
+        if (options.standardize) SetUnitSize(m.points);
+        data = std::move(m);
+        if (error) error->clear();
+        return true;
     } else if (ext == ".stl") {
         // three points per facet, each with the facet's normal: triangle i is points 3i, 3i+1, 3i+2
         if (!ReadSTL(filename, m.points, m.normals, &why)) return Report(why, error), false;
@@ -205,6 +248,7 @@ bool Mesh::Set(MeshData &&data) {
     triangles = std::move(data.triangles);
     normals = std::move(data.normals);
     uvs = std::move(data.uvs);
+    soup = false;
     if (normals.size() != points.size()) SetVertexNormals(points, triangles, normals);
     if (uvs.size() != points.size()) uvs.clear();
     file.clear();
@@ -212,8 +256,27 @@ bool Mesh::Set(MeshData &&data) {
     return true;
 }
 
+bool Mesh::SetTriangleSoup(std::vector<vec3> &&pts) {
+    if (pts.size() % 3 != 0) return Clear(), false;
+    points = std::move(pts);
+    normals.clear(), uvs.clear(), triangles.clear();
+    soup = true;
+    file.clear();
+    Buffer();
+    return true;
+}
+
+std::vector<int3> Mesh::IndexedTriangles() const {
+    if (!soup) return triangles;
+    std::vector<int3> t(points.size() / 3);
+    for (size_t i = 0; i < t.size(); i++) t[i] = int3(int(3 * i), int(3 * i + 1), int(3 * i + 2));
+    return t;
+}
+
 void Mesh::Clear() {
     points.clear(), normals.clear(), uvs.clear(), triangles.clear();
+    soup = false;
+    pinnedData = nullptr, pinnedCount = 0;
     file.clear();
     vao.Reset();
     vbo.Reset();
@@ -222,8 +285,48 @@ void Mesh::Clear() {
 
 // One VBO: points, then normals, then uvs (sec 15.5 "Modify the application"), and an EBO of triangles.
 void Mesh::Buffer() {
-    if (triangles.empty()) {
+    pinnedData = nullptr, pinnedCount = 0;
+    if (TriangleCount() == 0) {
         vao.Reset(), vbo.Reset(), ebo.Reset();
+        return;
+    }
+    if (soup) {  // the points alone: the faceted normal comes from their derivatives, no index is needed
+        vao.Create();
+        ebo.Reset();
+        size_t bytes = points.size() * sizeof(vec3);
+        const void *offset = nullptr;
+        pinnedData = nullptr, pinnedCount = 0;
+        // A big soup is drawn from the points' own memory where GL can (GL_AMD_pinned_memory, which
+        // llvmpipe has): copying a million triangles' points costs a tenth of a second. GL wants whole
+        // pages, so the pages around the points are given (all of it this process's memory) and the
+        // points start at their offset into the first; Display re-buffers if the vector moves.
+        if (bytes >= kPinnedBytes && epoxy_has_gl_extension("GL_AMD_pinned_memory")) {
+            constexpr uintptr_t kPage = 4096;
+            uintptr_t begin = reinterpret_cast<uintptr_t>(points.data()), page = begin & ~(kPage - 1);
+            uintptr_t end = (begin + bytes + kPage - 1) & ~(kPage - 1);
+            vbo.Create();
+            while (glGetError() != GL_NO_ERROR) {
+            }
+            glBindBuffer(GL_EXTERNAL_VIRTUAL_MEMORY_BUFFER_AMD, vbo);
+            glBufferData(GL_EXTERNAL_VIRTUAL_MEMORY_BUFFER_AMD, GLsizeiptr(end - page),
+                         reinterpret_cast<const void *>(page), GL_STATIC_DRAW);
+            glBindBuffer(GL_EXTERNAL_VIRTUAL_MEMORY_BUFFER_AMD, 0);
+            if (glGetError() == GL_NO_ERROR) {
+                pinnedData = points.data(), pinnedCount = points.size();
+                offset = reinterpret_cast<const void *>(begin - page);
+            }
+        }
+        if (pinnedData)
+            glBindBuffer(GL_ARRAY_BUFFER, vbo);
+        else
+            vbo.Create(GL_ARRAY_BUFFER, points.data(), bytes);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, offset);
+        glDisableVertexAttribArray(1);
+        glVertexAttrib3f(1, 0, 0, 1);
+        glDisableVertexAttribArray(2);
+        glVertexAttrib2f(2, 0, 0);
+        glBindVertexArray(0);
         return;
     }
     size_t sPts = points.size() * sizeof(vec3), sNrm = normals.size() * sizeof(vec3),
@@ -254,7 +357,11 @@ void Mesh::Display(const Camera &camera) const {
 }
 
 void Mesh::Display(const mat4 &view, const mat4 &persp) const {
-    if (triangles.empty() || !vao) return;
+    // drawn from the points' own memory: should the vector have moved or changed size, buffer it anew
+    if (pinnedData && (points.data() != pinnedData || points.size() != pinnedCount))
+        const_cast<Mesh *>(this)->Buffer();
+    if (TriangleCount() == 0 || !vao) return;
+    if (soup && !style.useCleaver) return DisplaySoup(view * toWorld, persp);
     if (!program) {
         program.Reset(LinkProgramViaCode(&meshVertexShader, &meshPixelShader));
         if (!program) return;
@@ -271,7 +378,7 @@ void Mesh::Display(const mat4 &view, const mat4 &persp) const {
     SetUniform(program, "dif", style.diffuse);
     SetUniform(program, "spc", style.specular);
     SetUniform(program, "shininess", style.shininess);
-    SetUniform(program, "faceted", style.faceted);
+    SetUniform(program, "faceted", style.faceted || soup);  // a soup has no normals to smooth with
     SetUniform(program, "twoSided", style.twoSided);
     SetUniform(program, "useTexture", textured);
     SetUniform(program, "useCleaver", style.useCleaver);
@@ -290,7 +397,42 @@ void Mesh::Display(const mat4 &view, const mat4 &persp) const {
         glDisable(GL_CULL_FACE);
     }
     vao.Bind();
-    glDrawElements(GL_TRIANGLES, GLsizei(3 * triangles.size()), GL_UNSIGNED_INT, nullptr);
+    if (soup)
+        glDrawArrays(GL_TRIANGLES, 0, GLsizei(points.size()));
+    else
+        glDrawElements(GL_TRIANGLES, GLsizei(3 * triangles.size()), GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(0);
+    if (wasCulling)
+        glEnable(GL_CULL_FACE);
+    else
+        glDisable(GL_CULL_FACE);
+}
+
+void Mesh::DisplaySoup(const mat4 &modelview, const mat4 &persp) const {
+    if (!soupProgram) {
+        soupProgram.Reset(LinkProgramViaCode(&soupVertexShader, &soupPixelShader));
+        if (!soupProgram) return;
+    }
+    glUseProgram(soupProgram);
+    SetUniform(soupProgram, "modelview", modelview);
+    SetUniform(soupProgram, "persp", persp);
+    SetUniform(soupProgram, "light", style.light);
+    SetUniform(soupProgram, "color", style.color);
+    SetUniform(soupProgram, "amb", style.ambient);
+    SetUniform(soupProgram, "dif", style.diffuse);
+    SetUniform(soupProgram, "spc", style.specular);
+    SetUniform(soupProgram, "shininess", style.shininess);
+    SetUniform(soupProgram, "twoSided", style.twoSided);
+    GLboolean wasCulling = glIsEnabled(GL_CULL_FACE);
+    if (style.cullBackFaces) {
+        glFrontFace(GL_CCW);
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
+    vao.Bind();
+    glDrawArrays(GL_TRIANGLES, 0, GLsizei(points.size()));
     glBindVertexArray(0);
     if (wasCulling)
         glEnable(GL_CULL_FACE);
@@ -323,13 +465,13 @@ void Mesh::UpdateToWorld() {
 int Mesh::Euler() const {
     std::vector<int> remap;
     int n = WeldPoints(points, remap);
-    return EulerCharacteristic(n, RemapTriangles(triangles, remap));
+    return EulerCharacteristic(n, RemapTriangles(IndexedTriangles(), remap));
 }
 
 int Mesh::Genus() const {
     std::vector<int> remap;
     int n = WeldPoints(points, remap);
-    return abinitio::Genus(n, RemapTriangles(triangles, remap));
+    return abinitio::Genus(n, RemapTriangles(IndexedTriangles(), remap));
 }
 
 }  // namespace abinitio
