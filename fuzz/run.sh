@@ -7,6 +7,8 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 BUILD="${ABINITIO_FUZZ_BUILD_DIR:-$ROOT/build-fuzz}"
+# ccache keyed on paths relative to the checkout, so a clone in another folder reuses its objects
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}" CCACHE_NOHASHDIR=1
 EACH="${1:-60}"
 shift || true
 NAMES=("$@")
