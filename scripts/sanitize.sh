@@ -12,6 +12,8 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 BUILD="${ABINITIO_SANITIZE_BUILD_DIR:-$ROOT/build-sanitize}"
+# ccache keyed on paths relative to the checkout, so a clone in another folder reuses its objects
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}" CCACHE_NOHASHDIR=1
 GL_SUBSET='^gl\.(Tool|TextureTest|MeshTest|EventDelivery|GLXtras|GLObjects|ShaderErrors|ShaderFile|Registry|Runner)\.'
 GL_SUBSET+='|^gl\.Probe\.(ThreeMeshesInThreeColoursSideBySide|DraggingAMeshMovesOnlyThatMesh|PickingUsesTheTrianglesNotABoundingShape|DeleteRemovesThePickedMeshOnly|OpenAddsAMeshAndTCyclesTheTexture|SaveThenLoadRestoresThePicture|BadScenesAreReportedByFileAndLineAndChangeNothing|AFailedSaveSaysSoAndKeepsTheOldFile)$|mesh_scene'  # the mesh-scene demo's probes: scene files
 FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"

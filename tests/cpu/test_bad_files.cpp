@@ -196,6 +196,35 @@ TEST(BadFiles, ImageHeaderBeyondThePixelLimitIsRefusedBeforeDecoding) {
     }
 }
 
+// A header within the pixel limit (256 MB of pixels) that its file is far too small to fill: refused
+// before the pixels are allocated, whichever decoder reads it.
+TEST(BadFiles, ImageHeaderBeyondWhatTheFileCanHoldIsRefusedBeforeDecoding) {
+    BadPaths paths;
+    Image image;
+    std::string error;
+    std::string png = PngHeader(16384, 4096);
+    std::string file = paths.Write("big.png", png);
+    EXPECT_FALSE(ReadImage(file, image, &error));
+    EXPECT_NE(error.find(file + ": its header declares 16384 x 4096 pixels, more than a file of " +
+                         std::to_string(png.size()) + " bytes can hold"),
+              std::string::npos)
+        << error;
+    // a real baseline JPEG whose frame header (after its FF C0 marker: length, precision, height,
+    // width) is made to say 8000 x 8000
+    std::ifstream in(ABINITIO_SOURCE_DIR "/tests/data/image_small.jpg", std::ios::binary);
+    std::string jpeg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    size_t sof = jpeg.find("\xFF\xC0");
+    ASSERT_NE(sof, std::string::npos);
+    for (size_t at : {sof + 5, sof + 7}) jpeg[at] = char(8000 >> 8), jpeg[at + 1] = char(8000 & 0xFF);
+    file = paths.Write("big.jpg", jpeg);
+    EXPECT_FALSE(ReadImage(file, image, &error));
+    EXPECT_NE(error.find(file + ": its header declares 8000 x 8000 pixels, more than a file of " +
+                         std::to_string(jpeg.size()) + " bytes can hold"),
+              std::string::npos)
+        << error;
+    EXPECT_TRUE(image.Empty());
+}
+
 TEST(BadFiles, ImageFailuresSayInWordsWhatIsWrong) {
     BadPaths paths;
     Image image;

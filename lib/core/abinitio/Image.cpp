@@ -64,6 +64,15 @@ std::string SizeProblem(long long w, long long h) {
     return "";
 }
 
+// Empty when a compressed file of `bytes` bytes can hold w x h pixels, else why not: a header may
+// declare up to the pixel limit (256 MB of pixels to allocate) in a few bytes, so it is checked
+// against the most pixels a byte of the format can code before anything is allocated.
+std::string BytesProblem(long long w, long long h, size_t bytes, long long pixelsPerByte) {
+    if (w * h <= pixelsPerByte * (long long)bytes) return "";
+    return "its header declares " + std::to_string(w) + " x " + std::to_string(h) +
+           " pixels, more than a file of " + std::to_string(bytes) + " bytes can hold";
+}
+
 // libjpeg's error manager, which jumps back to the decoder (libjpeg's own exits the program) with
 // the message in words; warnings (corrupt or missing data that libjpeg would paper over) count as
 // errors too, so a damaged file is refused rather than shown half grey.
@@ -103,6 +112,10 @@ bool DecodeJpeg(const std::string &bytes, Image &image, std::string &why) {
     jpeg_mem_src(&info, reinterpret_cast<const unsigned char *>(bytes.data()), (unsigned long)bytes.size());
     jpeg_read_header(&info, TRUE);
     why = SizeProblem(info.image_width, info.image_height);
+    // Huffman coding spends at least one bit on each 8x8 block (its DC code, in a sequential or a
+    // progressive file): 512 pixels a byte. Arithmetic coding has no such floor; only the limit applies.
+    if (why.empty() && !info.arith_code)
+        why = BytesProblem(info.image_width, info.image_height, bytes.size(), 512);
     if (why.empty() && (info.jpeg_color_space == JCS_CMYK || info.jpeg_color_space == JCS_YCCK))
         why = "it is a CMYK JPEG (only grey and colour JPEGs are read)";
     if (!why.empty()) {
@@ -166,6 +179,8 @@ bool DecodePng(const std::string &bytes, Image &image, std::string &why) {
     png_read_info(png, info);
     png_uint_32 w = png_get_image_width(png, info), h = png_get_image_height(png, info);
     why = SizeProblem(w, h);
+    // deflate codes at most 1032 bytes in one, and a 1-bit grey row holds 8 pixels a byte
+    if (why.empty()) why = BytesProblem(w, h, bytes.size(), 8 * 1032);
     if (!why.empty()) {
         png_destroy_read_struct(&png, &info, nullptr);
         return false;
@@ -224,10 +239,8 @@ bool DecodeWithStb(const std::string &bytes, Image &image, std::string &why) {
     if (!why.empty()) return false;
     // stb's BMPs are uncompressed (8 pixels a byte at most), TGA's run-length packets hold at most
     // 128 pixels in 2 bytes: a header declaring more would have a tiny file decode into up to 256 MB
-    if ((long long)w * h > 64 * (long long)bytes.size())
-        return why = "its header declares " + std::to_string(w) + " x " + std::to_string(h) +
-                     " pixels, more than a file of " + std::to_string(bytes.size()) + " bytes can hold",
-               false;
+    why = BytesProblem(w, h, bytes.size(), 64);
+    if (!why.empty()) return false;
     uint8_t *data = stbi_load_from_memory(buffer, int(bytes.size()), &w, &h, &n, 4);
     if (!data) return why = DecodeFailureInWords(stbi_failure_reason()), false;
     image = Image(w, h);
