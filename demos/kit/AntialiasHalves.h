@@ -7,6 +7,7 @@
 // Keys: 1, 2, 4, 8: sub-pixels requested; M: magnifiers on/off; the wheel turns the picture.
 #pragma once
 #include <algorithm>
+#include <cstdio>
 #include <string>
 
 #include "abinitio/Demo.h"
@@ -39,8 +40,13 @@ public:
     // The two half-window targets, and the magnifiers under each half, on the picture's edge.
     void Resize(int width, int height) override {
         int half = std::max(1, width / 2);
-        aliased.Create(half, height, 1, nullptr, false);
-        smooth.Create(half, height, requested, nullptr, false);
+        std::string error;
+        if (!aliased.Create(half, height, 1, &error, false) ||
+            !smooth.Create(half, height, requested, &error, false)) {
+            if (error != targetError)
+                std::fprintf(stderr, "%s\n", error.c_str());  // once; Display draws nothing
+            targetError = error;
+        }
         int margin = std::max(2, height / 64);
         int side = std::max(8, std::min(half - 2 * margin, int(.42f * height) - 2 * margin));
         int block = std::max(2, side / 19);
@@ -55,6 +61,7 @@ public:
     }
     bool Animating() const override { return false; }
     void Display(double) override {
+        if (!aliased || !smooth) return;  // a target that could not be made (Resize said why)
         int half = aliased.Width();
         for (RenderTarget *t : {&aliased, &smooth}) {
             t->Bind();
@@ -185,6 +192,7 @@ private:
     Program copyProgram;
     VertexArray emptyVao;
     RenderTarget aliased, smooth;
+    std::string targetError;  // why the targets could not be made, last time (printed once)
     GLint maxSamples = 1;
     int requested = 4;  // sub-pixels asked for (the right half gets min(requested, GL_MAX_SAMPLES))
     bool showMagnifiers = true;

@@ -2,8 +2,11 @@
 
 #include <epoxy/egl.h>
 
+#include <new>
+
 #include "abinitio/ContextResources.h"
 #include "abinitio/DemoRunner.h"
+#include "abinitio/FileCheck.h"
 
 namespace abinitio {
 
@@ -141,8 +144,16 @@ bool RenderDemo(const RenderRequest &request, RenderResult &result, std::string 
             }
             runner.Display(request.time);
             glFinish();
-            result.image = target.Read();
-            result.status = runner.demo()->Status();
+            try {
+                result.image = target.Read();
+                result.status = runner.demo()->Status();
+            } catch (const std::bad_alloc &) {
+                if (error)
+                    *error = "out of memory for the " + std::to_string(request.width) + "x" +
+                             std::to_string(request.height) + " picture read back (" +
+                             SizeInWords(uintmax_t(request.width) * uintmax_t(request.height) * 4) + ")";
+                ok = false;
+            }
         }
     }
     PrintGLErrors("after render");

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "abinitio/FileCheck.h"
+
 namespace abinitio {
 
 namespace {
@@ -30,12 +32,56 @@ private:
     GLint draw = 0, read = 0, renderbuffer = 0, texture = 0;
 };
 
-// Makes a renderbuffer of the format and sample count (0: single-sampled) and attaches it to the
-// bound framebuffer; returns the sub-pixels GL gave.
-int AttachRenderbuffer(Renderbuffer &rb, GLenum format, GLenum attachment, int w, int h, int samples) {
+// Turns the GL's debug output off while it lives (back on when it goes, if it was on), so that a
+// storage request the GL cannot meet is reported once, by Create, in words: not also by the debug
+// callback for the failed call and for the incomplete framebuffer that follows.
+class QuietDebugOutput {
+public:
+    QuietDebugOutput() {
+        if (epoxy_gl_version() >= 43 || epoxy_has_gl_extension("GL_KHR_debug"))
+            was = glIsEnabled(GL_DEBUG_OUTPUT);
+        if (was) glDisable(GL_DEBUG_OUTPUT);
+    }
+    ~QuietDebugOutput() {
+        if (was) glEnable(GL_DEBUG_OUTPUT);
+    }
+    QuietDebugOutput(const QuietDebugOutput &) = delete;
+    QuietDebugOutput &operator=(const QuietDebugOutput &) = delete;
+
+private:
+    GLboolean was = GL_FALSE;
+};
+
+// True when the GL reports GL_OUT_OF_MEMORY, as a storage request it cannot meet leaves (Create
+// drains the errors before, so these are its own); any other error is dropped with it.
+bool OutOfMemory() {
+    bool outOfMemory = false;
+    for (GLenum e; (e = glGetError()) != GL_NO_ERROR;) outOfMemory |= e == GL_OUT_OF_MEMORY;
+    return outOfMemory;
+}
+
+// What storage of w x h pixels of `bytes` bytes and `samples` sub-pixels could not be had, in words.
+std::string NoStorage(const char *what, int w, int h, int samples, int bytes) {
+    uintmax_t total = uintmax_t(w) * uintmax_t(h) * uintmax_t(std::max(samples, 1)) * uintmax_t(bytes);
+    std::string sub = samples > 1 ? ", " + std::to_string(samples) + " samples" : "";
+    return "render target: out of memory for the " + std::to_string(w) + "x" + std::to_string(h) + " " +
+           what + " (" + SizeInWords(total) + sub + ")";
+}
+
+// Makes a renderbuffer of the format (`bytes` a pixel) and sample count (0: single-sampled) and
+// attaches it to the bound framebuffer; returns the sub-pixels GL gave, or -1 with *error when the GL
+// could not allocate it.
+int AttachRenderbuffer(Renderbuffer &rb, GLenum format, GLenum attachment, int w, int h, int samples,
+                       const char *what, int bytes, std::string *error) {
     rb.Create();
     glBindRenderbuffer(GL_RENDERBUFFER, rb);
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, w, h);
+    GLint width = 0;
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_WIDTH, &width);
+    if (OutOfMemory() || width != w) {
+        if (error) *error = NoStorage(what, w, h, samples, bytes);
+        return -1;
+    }
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, rb);
     GLint given = 0;
     glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &given);
@@ -66,10 +112,22 @@ bool RenderTarget::Create(int w, int h, int requestedSamples, std::string *error
         return false;
     }
     SavedBindings saved;
+    PrintGLErrors("GL error before RenderTarget::Create");  // the caller's, so that those after are ours
+    QuietDebugOutput quiet;
+    auto fail = [&] {
+        *this = RenderTarget();
+        return false;
+    };
     // The picture itself: a texture, so demos can sample it and Read can read it.
     color.Create();
     glBindTexture(GL_TEXTURE_2D, color);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    GLint given = 0;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &given);
+    if (OutOfMemory() || given != w) {
+        if (error) *error = NoStorage("colour texture", w, h, 0, 4);
+        return fail();
+    }
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -78,20 +136,21 @@ bool RenderTarget::Create(int w, int h, int requestedSamples, std::string *error
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color, 0);
     int sub = std::min(requestedSamples, int(maxSamples));  // llvmpipe allows 4, not 8
-    if (sub <= 1 && withDepth)
-        AttachRenderbuffer(depth, GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL_ATTACHMENT, w, h, 0);
-    bool complete = Complete(error);
-    if (complete && sub > 1) {
+    if (sub <= 1 && withDepth &&
+        AttachRenderbuffer(depth, GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL_ATTACHMENT, w, h, 0, "depth buffer",
+                           4, error) < 0)
+        return fail();
+    if (!Complete(error)) return fail();
+    if (sub > 1) {
         msaaFbo.Create();
         glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo);
-        samples = AttachRenderbuffer(msaaColor, GL_RGBA8, GL_COLOR_ATTACHMENT0, w, h, sub);
-        if (withDepth)
-            AttachRenderbuffer(msaaDepth, GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL_ATTACHMENT, w, h, sub);
-        complete = Complete(error);
-    }
-    if (!complete) {
-        *this = RenderTarget();
-        return false;
+        samples = AttachRenderbuffer(msaaColor, GL_RGBA8, GL_COLOR_ATTACHMENT0, w, h, sub,
+                                     "multisampled colour buffer", 4, error);
+        if (samples < 0) return fail();
+        if (withDepth && AttachRenderbuffer(msaaDepth, GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL_ATTACHMENT, w, h,
+                                            sub, "multisampled depth buffer", 4, error) < 0)
+            return fail();
+        if (!Complete(error)) return fail();
     }
     width = w, height = h;
     Clear();

@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -195,6 +196,42 @@ TEST(Tool, ViewWarnsWhenTheMeshHasNoUvsForTheTexture) {
     EXPECT_EQ(r.code, 0) << r.output;
     EXPECT_NE(r.output.find("warning: " + stl + " has no texture coordinates"), std::string::npos)
         << r.output;
+}
+
+// True in a build with AddressSanitizer, whose shadow memory no address-space limit leaves room for.
+constexpr bool kAddressSanitizer =
+#if defined(__SANITIZE_ADDRESS__)
+    true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    true;
+#else
+    false;
+#endif
+#else
+    false;
+#endif
+
+// A GL out of memory is one line saying what could not be allocated, not the GL's messages for each
+// failed call and the incomplete framebuffer after. Each address-space limit makes llvmpipe run out
+// at another allocation of the render target (the colour texture, the multisampled buffers: 2.3 GB
+// in all, more than any limit here). Above them llvmpipe itself may crash (in glLinkProgram, out of
+// memory for its compiler), which no message of ours can mend.
+TEST(Tool, OutOfMemoryIsOneLineSayingWhatCouldNotBeAllocated) {
+    if (kAddressSanitizer) GTEST_SKIP() << "an address-space limit leaves AddressSanitizer no room";
+    std::string out = OutputDir() + "/never-out-of-memory.png";
+    int ranOut = 0;
+    for (int megabytes : {700, 1100, 2000}) {
+        Result r = Tool("render triangle --size 8192x8192 --samples 4 --out " + out,
+                        "ulimit -v " + std::to_string(megabytes * 1024) + "; ");
+        if (r.code == 0) continue;  // this GL fitted within the limit
+        ranOut++;
+        EXPECT_EQ(r.code, 1) << megabytes << " MB: " << r.output;
+        EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << megabytes << " MB: " << r.output;
+        EXPECT_NE(r.output.find("out of memory for the 8192x8192 "), std::string::npos)
+            << megabytes << " MB: " << r.output;
+    }
+    EXPECT_GT(ranOut, 0) << "no limit made the render run out of memory, so nothing was checked";
 }
 
 TEST(Tool, ViewNamesABadOrMissingMeshFile) {
