@@ -184,6 +184,21 @@ TEST(Tool, ViewRendersAMeshFile) {
     EXPECT_GT(Distance(centre, corner), 60) << "no mesh in the middle of the picture";
 }
 
+// Coordinates near the float limit (3.4e38), whose range overflows a float, are still scaled to the
+// view (SetUnitSize in double): the triangle fills the middle rather than leaving the picture blank.
+TEST(Tool, ViewOfCoordinatesNearTheFloatLimitIsNotBlank) {
+    std::string out = OutputDir() + "/tool-view-far.png", mesh = OutputDir() + "/far.obj";
+    { std::ofstream(mesh) << "v -3e38 -3e38 0\nv 3e38 -3e38 0\nv 0 3e38 1e38\nf 1 2 3\n"; }
+    std::remove(out.c_str());
+    Result r = Tool("view " + mesh + " --size 96x96 --out " + out);
+    ASSERT_EQ(r.code, 0) << r.output;
+    Image image;
+    std::string error;
+    ASSERT_TRUE(ReadImage(out, image, &error)) << error;
+    Rgb centre = Pixel(image, 48, 40), corner = Pixel(image, 1, 1);
+    EXPECT_GT(Distance(centre, corner), 60) << "no triangle in the middle of the picture";
+}
+
 // A mesh without uvs cannot show a texture: view still renders it, and says why it is plain.
 TEST(Tool, ViewWarnsWhenTheMeshHasNoUvsForTheTexture) {
     std::string stl = OutputDir() + "/no-uvs.stl", out = OutputDir() + "/tool-view-stl.png",
