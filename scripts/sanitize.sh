@@ -8,8 +8,13 @@
 #     probes and goldens) exercise shaders more than this code's memory handling, and take most of
 #     the normal run's ~10 minutes; run them too with ABINITIO_SANITIZE_ALL_GL=1;
 #   - when clang++ is installed, each reader's fuzzer for 30 s (fuzz/run.sh; ABINITIO_FUZZ_SECONDS).
-# Usage: scripts/sanitize.sh (compiler from $CXX, else g++). Non-zero on any finding or failure.
+# Usage: scripts/sanitize.sh [cpu] [gl] [fuzz] — the parts to run, all when none is named (compiler
+# from $CXX, else g++). Non-zero on any finding or failure.
 set -euo pipefail
+PARTS=" ${*:-cpu gl fuzz} "
+for part in $PARTS; do
+  [[ "$part" == cpu || "$part" == gl || "$part" == fuzz ]] || { echo "sanitize.sh: no part named $part (cpu, gl, fuzz)" >&2; exit 2; }
+done
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 BUILD="${ABINITIO_SANITIZE_BUILD_DIR:-$ROOT/build-sanitize}"
 # ccache keyed on paths relative to the checkout, so a clone in another folder reuses its objects
@@ -24,21 +29,27 @@ cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_
   -DCMAKE_CXX_FLAGS="$FLAGS" -DCMAKE_EXE_LINKER_FLAGS="$FLAGS" -DABINITIO_BENCH=OFF "${launcher[@]}" >/dev/null
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # the CPU tests first (a small build), so a finding there is reported before the long GL build
-cmake --build "$BUILD" -j "$(nproc)" --target cpu_tests >&2
-echo "sanitize.sh: CPU tests (ASan, UBSan, LeakSanitizer)" >&2
-ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" ctest --test-dir "$BUILD" -L cpu -j "$(nproc)" --output-on-failure
-cmake --build "$BUILD" -j "$(nproc)" --target gl_tests abinitio >&2
-if [[ "${ABINITIO_SANITIZE_ALL_GL:-0}" == 1 ]]; then
-  echo "sanitize.sh: all GL tests (ASan, UBSan)" >&2
-  ASAN_OPTIONS="detect_leaks=0" ctest --test-dir "$BUILD" -L gl -j "$(nproc)" --output-on-failure
-else
-  echo "sanitize.sh: GL subset (ASan, UBSan): $GL_SUBSET" >&2
-  ASAN_OPTIONS="detect_leaks=0" ctest --test-dir "$BUILD" -L gl -R "$GL_SUBSET" -j "$(nproc)" --output-on-failure
+if [[ "$PARTS" == *" cpu "* ]]; then
+  cmake --build "$BUILD" -j "$(nproc)" --target cpu_tests >&2
+  echo "sanitize.sh: CPU tests (ASan, UBSan, LeakSanitizer)" >&2
+  ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" ctest --test-dir "$BUILD" -L cpu -j "$(nproc)" --output-on-failure
 fi
-if command -v clang++ >/dev/null; then
-  echo "sanitize.sh: fuzzers, ${ABINITIO_FUZZ_SECONDS:-30} s each" >&2
-  "$ROOT/fuzz/run.sh" "${ABINITIO_FUZZ_SECONDS:-30}"
-else
-  echo "sanitize.sh: no clang++, so no fuzzing (apt install clang)" >&2
+if [[ "$PARTS" == *" gl "* ]]; then
+  cmake --build "$BUILD" -j "$(nproc)" --target gl_tests abinitio >&2
+  if [[ "${ABINITIO_SANITIZE_ALL_GL:-0}" == 1 ]]; then
+    echo "sanitize.sh: all GL tests (ASan, UBSan)" >&2
+    ASAN_OPTIONS="detect_leaks=0" ctest --test-dir "$BUILD" -L gl -j "$(nproc)" --output-on-failure
+  else
+    echo "sanitize.sh: GL subset (ASan, UBSan): $GL_SUBSET" >&2
+    ASAN_OPTIONS="detect_leaks=0" ctest --test-dir "$BUILD" -L gl -R "$GL_SUBSET" -j "$(nproc)" --output-on-failure
+  fi
 fi
-echo "sanitize.sh: clean" >&2
+if [[ "$PARTS" == *" fuzz "* ]]; then
+  if command -v clang++ >/dev/null; then
+    echo "sanitize.sh: fuzzers, ${ABINITIO_FUZZ_SECONDS:-30} s each" >&2
+    "$ROOT/fuzz/run.sh" "${ABINITIO_FUZZ_SECONDS:-30}"
+  else
+    echo "sanitize.sh: no clang++, so no fuzzing (apt install clang)" >&2
+  fi
+fi
+echo "sanitize.sh: clean ($PARTS)" >&2
