@@ -1,11 +1,17 @@
 // The inputs the fuzzers (fuzz/) found crashing or breaking a reader's promise, kept in
 // tests/data/fuzz-regressions/ and read here as the harness read them.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "abinitio/Image.h"
+#include "abinitio/MeshIO.h"
 #include "abinitio/SceneFile.h"
 
 using namespace abinitio;
@@ -54,4 +60,47 @@ TEST(FuzzRegressions, TgaDeclaringMorePixelsThanItHoldsIsRefusedBeforeDecoding) 
     EXPECT_FALSE(ReadImage(path, image, &error));
     EXPECT_NE(error.find(path + ": its header declares "), std::string::npos) << error;
     EXPECT_NE(error.find("more than a file of 74 bytes can hold"), std::string::npos) << error;
+}
+
+// Seconds within which a reader must finish the input the ear-clipping test below builds: it took
+// 5 s of CPU (this project's shared 2-core machine, optimised build) before the work was bounded;
+// AddressSanitizer's slower arithmetic gets more room.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kEarClippingSeconds = 3;
+#else
+constexpr double kEarClippingSeconds = 1;
+#endif
+
+TEST(FuzzRegressions, FaceWithFewEarsIsTriangulatedWithBoundedWork) {
+    // fuzz_obj: a face of 4116 corners over 16 points, repeated, has almost no true ears: ear clipping
+    // scanned the whole ring, testing each corner against every reflex one, for each cut (12 s under
+    // the fuzzer). The face is read as the fuzzer read it, then with its corners repeated 4 times.
+    std::string text = Bytes("obj_face_with_few_ears.obj"), longer;
+    std::istringstream lines(text);
+    size_t most = 0;  // triangles of the larger read
+    for (std::string line; std::getline(lines, line);) {
+        if (line.rfind("f ", 0) == 0) {
+            std::string rest = line.substr(2);
+            line = "f " + rest + " " + rest + " " + rest + " " + rest;
+        }
+        longer += line + "\n";
+    }
+    std::string path = (std::filesystem::temp_directory_path() /
+                        ("abinitio_few_ears_" + std::to_string(::getpid()) + ".obj"))
+                           .string();
+    std::ofstream(path, std::ios::binary) << longer;
+    for (const std::string &file : {kDir + "obj_face_with_few_ears.obj", path}) {
+        MeshData mesh;
+        std::string error;
+        auto start = std::chrono::steady_clock::now();
+        bool ok = ReadAsciiObj(file, mesh, &error);
+        double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        EXPECT_LT(seconds, kEarClippingSeconds) << file;
+        if (ok)
+            most = std::max(most, mesh.triangles.size());
+        else
+            EXPECT_NE(error.find(file), std::string::npos) << error;
+    }
+    std::remove(path.c_str());
+    EXPECT_GT(most, 4 * 4000u) << "the repeated face was not triangulated";
 }

@@ -103,17 +103,24 @@ public:
     // How many corners do not turn strictly counter-clockwise (reflex or collinear ones).
     size_t NotConvexCount() const { return notConvex.size(); }
 
-    // Cuts ears until one triangle is left; the triangles are (prev, ear, next) in ring indices.
-    std::vector<int3> Run() {
+    // Cuts ears until one triangle is left; the triangles are (prev, ear, next) in ring indices. Empty
+    // when that would take more than maxWork corner tests: a ring with few ears (self-intersecting,
+    // or corners repeated) may need a scan of the whole ring per cut, each corner tested against every
+    // reflex one.
+    std::vector<int3> Run(double maxWork) {
         std::vector<int3> triangles;
         int remaining = int(p.size()), i = 0;
+        double work = 0;
         while (remaining > 3) {
             int ear = -1;
-            for (int k = 0, j = i; k < remaining; k++, j = next[j])
+            for (int k = 0, j = i; k < remaining; k++, j = next[j]) {
+                work += double(notConvex.size()) + 1;
+                if (work > maxWork) return {};
                 if (IsEar(j)) {
                     ear = j;
                     break;
                 }
+            }
             if (ear < 0) ear = MostConvex(i);  // no true ear: a self-intersecting or degenerate ring
             triangles.push_back(int3(prev[ear], ear, next[ear]));
             i = Cut(ear);
@@ -184,7 +191,8 @@ std::vector<int3> TriangulatePolygon(const std::vector<vec3> &points, const std:
     EarClipper clipper(flat, eps);
     size_t reflex = clipper.NotConvexCount();
     if (reflex == 0 || double(n) * double(reflex) > kMaxEarClippingWork) return Fan(corners);
-    std::vector<int3> triangles = clipper.Run();
+    std::vector<int3> triangles = clipper.Run(kMaxEarClippingWork);
+    if (triangles.empty()) return Fan(corners);
     for (int3 &t : triangles) t = int3(corners[t.i1], corners[t.i2], corners[t.i3]);
     return triangles;
 }

@@ -13,11 +13,12 @@ namespace abinitio {
 // to its outline by a bridge edge (a keyhole), is covered only where it is filled. Always gives
 // corners.size() - 2 triangles (none for fewer than 3 corners): a degenerate polygon (collinear or
 // repeated corners, zero area) is fanned, and where no ear is left (a self-intersecting polygon) the
-// most convex corner is cut. Above kMaxEarClippingWork (corners x reflex corners) the fan is used, so
-// a huge face cannot stall a reader.
+// most convex corner is cut. Where ear clipping would take more than kMaxEarClippingWork corner tests
+// (corners x reflex corners up front, then counted as it goes) the fan is used, so a huge or
+// pathological face cannot stall a reader.
 std::vector<int3> TriangulatePolygon(const std::vector<vec3> &points, const std::vector<int> &corners);
 
-// The work (corners times reflex corners) above which a non-convex polygon is fanned instead.
-constexpr double kMaxEarClippingWork = 1e8;
+// The work (corner-against-reflex-corner tests) above which a non-convex polygon is fanned instead.
+constexpr double kMaxEarClippingWork = 3e7;
 
 }  // namespace abinitio
