@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -183,6 +184,21 @@ TEST(Tool, ViewRendersAMeshFile) {
     EXPECT_GT(Distance(centre, corner), 60) << "no mesh in the middle of the picture";
 }
 
+// Coordinates near the float limit (3.4e38), whose range overflows a float, are still scaled to the
+// view (SetUnitSize in double): the triangle fills the middle rather than leaving the picture blank.
+TEST(Tool, ViewOfCoordinatesNearTheFloatLimitIsNotBlank) {
+    std::string out = OutputDir() + "/tool-view-far.png", mesh = OutputDir() + "/far.obj";
+    { std::ofstream(mesh) << "v -3e38 -3e38 0\nv 3e38 -3e38 0\nv 0 3e38 1e38\nf 1 2 3\n"; }
+    std::remove(out.c_str());
+    Result r = Tool("view " + mesh + " --size 96x96 --out " + out);
+    ASSERT_EQ(r.code, 0) << r.output;
+    Image image;
+    std::string error;
+    ASSERT_TRUE(ReadImage(out, image, &error)) << error;
+    Rgb centre = Pixel(image, 48, 40), corner = Pixel(image, 1, 1);
+    EXPECT_GT(Distance(centre, corner), 60) << "no triangle in the middle of the picture";
+}
+
 // A mesh without uvs cannot show a texture: view still renders it, and says why it is plain.
 TEST(Tool, ViewWarnsWhenTheMeshHasNoUvsForTheTexture) {
     std::string stl = OutputDir() + "/no-uvs.stl", out = OutputDir() + "/tool-view-stl.png",
@@ -195,6 +211,42 @@ TEST(Tool, ViewWarnsWhenTheMeshHasNoUvsForTheTexture) {
     EXPECT_EQ(r.code, 0) << r.output;
     EXPECT_NE(r.output.find("warning: " + stl + " has no texture coordinates"), std::string::npos)
         << r.output;
+}
+
+// True in a build with AddressSanitizer, whose shadow memory no address-space limit leaves room for.
+constexpr bool kAddressSanitizer =
+#if defined(__SANITIZE_ADDRESS__)
+    true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    true;
+#else
+    false;
+#endif
+#else
+    false;
+#endif
+
+// A GL out of memory is one line saying what could not be allocated, not the GL's messages for each
+// failed call and the incomplete framebuffer after. Each address-space limit makes llvmpipe run out
+// at another allocation of the render target (the colour texture, the multisampled buffers: 2.3 GB
+// in all, more than any limit here). Above them llvmpipe itself may crash (in glLinkProgram, out of
+// memory for its compiler), which no message of ours can mend.
+TEST(Tool, OutOfMemoryIsOneLineSayingWhatCouldNotBeAllocated) {
+    if (kAddressSanitizer) GTEST_SKIP() << "an address-space limit leaves AddressSanitizer no room";
+    std::string out = OutputDir() + "/never-out-of-memory.png";
+    int ranOut = 0;
+    for (int megabytes : {700, 1100, 2000}) {
+        Result r = Tool("render triangle --size 8192x8192 --samples 4 --out " + out,
+                        "ulimit -v " + std::to_string(megabytes * 1024) + "; ");
+        if (r.code == 0) continue;  // this GL fitted within the limit
+        ranOut++;
+        EXPECT_EQ(r.code, 1) << megabytes << " MB: " << r.output;
+        EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << megabytes << " MB: " << r.output;
+        EXPECT_NE(r.output.find("out of memory for the 8192x8192 "), std::string::npos)
+            << megabytes << " MB: " << r.output;
+    }
+    EXPECT_GT(ranOut, 0) << "no limit made the render run out of memory, so nothing was checked";
 }
 
 TEST(Tool, ViewNamesABadOrMissingMeshFile) {
