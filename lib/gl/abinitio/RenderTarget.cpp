@@ -122,7 +122,7 @@ bool RenderTarget::Create(int w, int h, int requestedSamples, std::string *error
     color.Create();
     glBindTexture(GL_TEXTURE_2D, color);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    GLint given = 0;
+    GLint given = w;  // WebGL2 cannot say: its GL_OUT_OF_MEMORY alone tells there
     glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &given);
     if (OutOfMemory() || given != w) {
         if (error) *error = NoStorage("colour texture", w, h, 0, 4);

@@ -38,6 +38,7 @@
 #define GL_BGR 0x80E0
 #define GL_DOUBLE 0x140A
 #define GL_TEXTURE_MAX_ANISOTROPY 0x84FE
+#define GL_EXTERNAL_VIRTUAL_MEMORY_BUFFER_AMD 0x9160  // never used: epoxy_has_gl_extension is false here
 #define GL_MAX_TEXTURE_MAX_ANISOTROPY 0x84FF
 #define GL_DEBUG_OUTPUT 0x92E0
 #define GL_DEBUG_OUTPUT_SYNCHRONOUS 0x8242
@@ -166,6 +167,9 @@ inline void MultiDrawArrays(GLenum mode, const GLint *first, const GLsizei *coun
 // No polygon modes, point sizes from the API, patches or debug output in WebGL2: these do nothing.
 #define glPolygonMode(face, mode) ((void)(face), (void)(mode))
 #define glPointSize(size) ((void)(size))
+// not in WebGL2: the value asked for is left as the caller set it
+#define GL_TEXTURE_WIDTH 0x1000
+#define glGetTexLevelParameteriv(target, level, name, value) ((void)(target), (void)(level), (void)(name), (void)(value))
 #define glPatchParameteri(name, value) ((void)(name), (void)(value))
 #define glPatchParameterfv(name, values) ((void)(name), (void)(values))
 #define glDebugMessageCallback(callback, user) ((void)(callback), (void)(user))
