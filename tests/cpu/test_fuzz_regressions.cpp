@@ -75,6 +75,7 @@ TEST(FuzzRegressions, FaceWithFewEarsIsTriangulatedWithBoundedWork) {
     // fuzz_obj: a face of 4116 corners over 16 points, repeated, has almost no true ears: ear clipping
     // scanned the whole ring, testing each corner against every reflex one, for each cut (12 s under
     // the fuzzer). The face is read as the fuzzer read it, then with its corners repeated 4 times.
+    // _2: a face of 4421 corners the fuzzer found after the first bound (3e7 tests: 3 s under ASan).
     std::string text = Bytes("obj_face_with_few_ears.obj"), longer;
     std::istringstream lines(text);
     size_t most = 0;  // triangles of the larger read
@@ -89,7 +90,8 @@ TEST(FuzzRegressions, FaceWithFewEarsIsTriangulatedWithBoundedWork) {
                         ("abinitio_few_ears_" + std::to_string(::getpid()) + ".obj"))
                            .string();
     std::ofstream(path, std::ios::binary) << longer;
-    for (const std::string &file : {kDir + "obj_face_with_few_ears.obj", path}) {
+    for (const std::string &file :
+         {kDir + "obj_face_with_few_ears.obj", kDir + "obj_face_with_few_ears_2.obj", path}) {
         MeshData mesh;
         std::string error;
         auto start = std::chrono::steady_clock::now();

@@ -19,6 +19,6 @@ namespace abinitio {
 std::vector<int3> TriangulatePolygon(const std::vector<vec3> &points, const std::vector<int> &corners);
 
 // The work (corner-against-reflex-corner tests) above which a non-convex polygon is fanned instead.
-constexpr double kMaxEarClippingWork = 3e7;
+constexpr double kMaxEarClippingWork = 1e7;
 
 }  // namespace abinitio
