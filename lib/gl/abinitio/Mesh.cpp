@@ -150,8 +150,6 @@ void Mesh::Take(Mesh &other) noexcept {
     wrtParent = other.wrtParent;
     style = other.style;
     soup = std::exchange(other.soup, false);
-    pinnedData = std::exchange(other.pinnedData, nullptr);  // the vector's memory moves with it
-    pinnedCount = std::exchange(other.pinnedCount, 0);
     vao = std::move(other.vao);
     vbo = std::move(other.vbo);
     ebo = std::move(other.ebo);
@@ -276,7 +274,6 @@ std::vector<int3> Mesh::IndexedTriangles() const {
 void Mesh::Clear() {
     points.clear(), normals.clear(), uvs.clear(), triangles.clear();
     soup = false;
-    pinnedData = nullptr, pinnedCount = 0;
     file.clear();
     vao.Reset();
     vbo.Reset();
@@ -285,7 +282,6 @@ void Mesh::Clear() {
 
 // One VBO: points, then normals, then uvs (sec 15.5 "Modify the application"), and an EBO of triangles.
 void Mesh::Buffer() {
-    pinnedData = nullptr, pinnedCount = 0;
     if (TriangleCount() == 0) {
         vao.Reset(), vbo.Reset(), ebo.Reset();
         return;
@@ -293,35 +289,9 @@ void Mesh::Buffer() {
     if (soup) {  // the points alone: the faceted normal comes from their derivatives, no index is needed
         vao.Create();
         ebo.Reset();
-        size_t bytes = points.size() * sizeof(vec3);
-        const void *offset = nullptr;
-        pinnedData = nullptr, pinnedCount = 0;
-        // A big soup is drawn from the points' own memory where GL can (GL_AMD_pinned_memory, which
-        // llvmpipe has): copying a million triangles' points costs a tenth of a second. GL wants whole
-        // pages, so the pages around the points are given (all of it this process's memory) and the
-        // points start at their offset into the first; Display re-buffers if the vector moves.
-        if (bytes >= kPinnedBytes && epoxy_has_gl_extension("GL_AMD_pinned_memory")) {
-            constexpr uintptr_t kPage = 4096;
-            uintptr_t begin = reinterpret_cast<uintptr_t>(points.data()), page = begin & ~(kPage - 1);
-            uintptr_t end = (begin + bytes + kPage - 1) & ~(kPage - 1);
-            vbo.Create();
-            while (glGetError() != GL_NO_ERROR) {
-            }
-            glBindBuffer(GL_EXTERNAL_VIRTUAL_MEMORY_BUFFER_AMD, vbo);
-            glBufferData(GL_EXTERNAL_VIRTUAL_MEMORY_BUFFER_AMD, GLsizeiptr(end - page),
-                         reinterpret_cast<const void *>(page), GL_STATIC_DRAW);
-            glBindBuffer(GL_EXTERNAL_VIRTUAL_MEMORY_BUFFER_AMD, 0);
-            if (glGetError() == GL_NO_ERROR) {
-                pinnedData = points.data(), pinnedCount = points.size();
-                offset = reinterpret_cast<const void *>(begin - page);
-            }
-        }
-        if (pinnedData)
-            glBindBuffer(GL_ARRAY_BUFFER, vbo);
-        else
-            vbo.Create(GL_ARRAY_BUFFER, points.data(), bytes);
+        vbo.Create(GL_ARRAY_BUFFER, points.data(), points.size() * sizeof(vec3));
         glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, offset);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
         glDisableVertexAttribArray(1);
         glVertexAttrib3f(1, 0, 0, 1);
         glDisableVertexAttribArray(2);
@@ -357,9 +327,6 @@ void Mesh::Display(const Camera &camera) const {
 }
 
 void Mesh::Display(const mat4 &view, const mat4 &persp) const {
-    // drawn from the points' own memory: should the vector have moved or changed size, buffer it anew
-    if (pinnedData && (points.data() != pinnedData || points.size() != pinnedCount))
-        const_cast<Mesh *>(this)->Buffer();
     if (TriangleCount() == 0 || !vao) return;
     if (soup && !style.useCleaver) return DisplaySoup(view * toWorld, persp);
     if (!program) {

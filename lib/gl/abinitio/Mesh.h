@@ -136,10 +136,6 @@ private:
     mutable Program program;      // the mesh shader, built on first Display
     mutable Program soupProgram;  // the faceted-only shader of a triangle soup, built on its first Display
     bool soup = false;            // points alone, three a triangle (SetTriangleSoup); triangles is empty
-    // A soup of at least this many bytes is drawn from the points' own memory where GL allows it.
-    static constexpr size_t kPinnedBytes = 64 << 10;
-    const vec3 *pinnedData = nullptr;  // the points' memory that vbo draws from, if it does
-    size_t pinnedCount = 0;
     // Draws a triangle soup (no cleaver) with its own faceted shader.
     void DisplaySoup(const mat4 &modelview, const mat4 &persp) const;
     // Takes other's contents, fixing the hierarchy links to point at this.

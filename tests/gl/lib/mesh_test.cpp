@@ -165,37 +165,6 @@ TEST_F(MeshTest, StlTriangleSoupLooksAsTheWeldedMesh) {
     EXPECT_TRUE(soup.Empty());
 }
 
-// A big soup is drawn from the points' own memory (GL_AMD_pinned_memory, where GL has it): the same
-// picture as the indexed mesh drawn faceted, also after the vector has been given new memory.
-TEST_F(MeshTest, BigTriangleSoupDrawsFromItsOwnPointsAndFollowsThem) {
-    std::vector<vec3> points, corners;
-    std::vector<int3> triangles;
-    Sphere(120, 60, points, triangles);  // 14,400 triangles: 518 KB of corners
-    for (const int3 &t : triangles)
-        for (int k = 0; k < 3; k++) corners.push_back(points[size_t(t[k])]);
-    Mesh indexed, soup;
-    ASSERT_TRUE(indexed.Set(points, triangles));
-    indexed.style.faceted = true;
-    ASSERT_TRUE(soup.SetTriangleSoup(std::vector<vec3>(corners)));
-    mat4 view = Translate(0, 0, -4) * RotateX(20);
-    Image expected = Draw(indexed, view);
-    ASSERT_GT(Lit(expected), 5000);
-    auto differing = [&](const Image &image) {
-        int n = 0;
-        for (int y = 0; y < H; y++)
-            for (int x = 0; x < W; x++) n += Distance(Pixel(expected, x, y), Pixel(image, x, y)) > 2;
-        return n;
-    };
-    EXPECT_EQ(differing(Draw(soup, view)), 0);
-    // new memory for the points (the old is freed), then half of them: drawn from where they are now
-    soup.points = std::vector<vec3>(soup.points);
-    EXPECT_EQ(differing(Draw(soup, view)), 0);
-    soup.points.resize(soup.points.size() / 2 / 3 * 3);
-    Image half = Draw(soup, view);
-    EXPECT_GT(differing(half), 1000) << "half the sphere is gone";
-    EXPECT_GT(Lit(half), 1000);
-}
-
 TEST_F(MeshTest, BadFilesAreReportedByNameAndDrawNothing) {
     std::string missing = "/nonexistent/folder/cow.obj", bad = OutputDir() + "/garbage-mesh.obj", error;
     std::filesystem::create_directories(OutputDir());
