@@ -146,8 +146,9 @@ int Bench(const std::vector<std::string> &args) {
     if (o.Has("--size") && !ParseSize(o.Get("--size"), width, height))
         return UsageError("bad size '" + o.Get("--size") + "', expected WxH such as 640x480");
     if (o.Has("--frames")) {
+        std::string text = o.Get("--frames");  // kept: end points into it
         char *end = nullptr;
-        long n = std::strtol(o.Get("--frames").c_str(), &end, 10);
+        long n = std::strtol(text.c_str(), &end, 10);
         if (*end != '\0' || n <= 0 || n > 100000)
             return UsageError("--frames needs a count from 1 to 100000");
         frames = int(n);
