@@ -155,15 +155,9 @@ void DrawOverlay(int width, int height) {
     std::string status = app->runner.demo() ? app->runner.demo()->Status() : app->failure;
     if (!app->showHelp && status.empty()) return;
     if (!app->helpWriter) app->helpWriter = std::make_unique<DebugText>();
-    float scale = width >= 1000 ? 2 : width >= 600 ? 1.5f : 1;
-    auto draw = [&](const std::string &text, float y, vec3 color) {
-        app->helpWriter->Draw(text, 9, y - 1, width, height, scale, vec3(0, 0, 0));
-        app->helpWriter->Draw(text, 8, y, width, height, scale, color);
-    };
-    BindDefaultFramebuffer();
-    glViewport(0, 0, width, height);
-    if (app->showHelp && app->runner.info()) draw(HelpText(*app->runner.info()), height - 8, vec3(1, 1, .6f));
-    if (!status.empty()) draw(status, 8 + DebugText::LineHeight(scale), vec3(1, .4f, .3f));
+    app->helpWriter->DrawOverlay(
+        app->showHelp && app->runner.info() ? HelpText(*app->runner.info()) : std::string(), status, width,
+        height);
 }
 
 // One frame, from the browser's requestAnimationFrame: a still demo is drawn only after a change

@@ -1,5 +1,7 @@
 #include "abinitio/DebugText.h"
 
+#include "abinitio/ContextResources.h"
+
 // stb_easy_font is header-only and static: the functions this file does not call would warn.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wunused-function"
@@ -78,6 +80,18 @@ void DebugText::Draw(const std::string &text, float x, float y, int width, int h
     glDrawElements(GL_TRIANGLES, GLsizei(indices.size()), GL_UNSIGNED_INT, nullptr);
     if (depth) glEnable(GL_DEPTH_TEST);
     glBindVertexArray(0);
+}
+
+void DebugText::DrawOverlay(const std::string &help, const std::string &status, int width, int height) {
+    float scale = width >= 1000 ? 2 : width >= 600 ? 1.5f : 1;
+    auto draw = [&](const std::string &text, float y, vec3 color) {
+        Draw(text, 9, y - 1, width, height, scale, vec3(0, 0, 0));
+        Draw(text, 8, y, width, height, scale, color);
+    };
+    BindDefaultFramebuffer();
+    glViewport(0, 0, width, height);
+    if (!help.empty()) draw(help, height - 8, vec3(1, 1, .6f));
+    if (!status.empty()) draw(status, 8 + LineHeight(scale), vec3(1, .4f, .3f));
 }
 
 }  // namespace abinitio

@@ -16,6 +16,10 @@ public:
               vec3 color = vec3(1, 1, 1));
     // Height of one line in pixels at scale.
     static float LineHeight(float scale = 2) { return 12 * scale; }
+    // The app's overlay over the whole default framebuffer: help (when not empty) from the top in
+    // yellow and status (when not empty) at the bottom in red, each with a dark shadow so that it
+    // reads on any background; the text is larger on larger windows.
+    void DrawOverlay(const std::string &help, const std::string &status, int width, int height);
 
 private:
     bool Build();
