@@ -2,4 +2,9 @@
 // a student's own project (`abinitio new`, in New.cpp). The commands live in the library.
 #include "abinitio/Main.h"
 
-int main(int argc, char **argv) { return abinitio::Main(argc, argv); }
+#include "abinitio/HugePages.h"
+
+int main(int argc, char **argv) {
+    abinitio::RestartWithHugePageMalloc(argv);  // once, before anything is allocated (HugePages.h)
+    return abinitio::Main(argc, argv);
+}

@@ -13,6 +13,7 @@
 #include "abinitio/Assets.h"
 #include "abinitio/ContactSheet.h"
 #include "abinitio/Headless.h"
+#include "abinitio/HugePages.h"
 #include "abinitio/Main.h"
 #include "abinitio/ToolOptions.h"
 #include "abinitio/Window.h"
@@ -354,6 +355,7 @@ int Info(const Args &args) {
     std::printf("assets: %s\n", font.empty()
                                     ? "not found (set ABINITIO_ASSET_DIR)"
                                     : std::filesystem::path(font).parent_path().parent_path().c_str());
+    std::printf("huge-page malloc: %s\n", HugePageMallocStatus().c_str());
     return 0;
 }
 

@@ -268,6 +268,37 @@ TEST(Tool, InfoNamesTheRenderer) {
     EXPECT_NE(r.output.find("GLSL version:"), std::string::npos) << r.output;
 }
 
+// The tool starts itself again once with huge pages for malloc where they help (HugePages.h), with its
+// arguments intact, and not when GLIBC_TUNABLES already says what to do about them.
+TEST(Tool, RestartsWithHugePageMallocWhereItHelps) {
+    std::ifstream thp("/sys/kernel/mm/transparent_hugepage/enabled");
+    std::string mode((std::istreambuf_iterator<char>(thp)), std::istreambuf_iterator<char>());
+    bool helps = !kAddressSanitizer && mode.find("[madvise]") != std::string::npos;
+    Result r = Tool("info");
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find(helps ? "huge-page malloc: on (GLIBC_TUNABLES=glibc.malloc.hugetlb=1)"
+                                  : "huge-page malloc: off ("),
+              std::string::npos)
+        << r.output;
+    // the caller's tunables are kept, and an explicit choice is left alone
+    r = Tool("info", "GLIBC_TUNABLES=glibc.malloc.check=0 ");
+    if (helps) {
+        EXPECT_NE(r.output.find("glibc.malloc.check=0:glibc.malloc.hugetlb=1"), std::string::npos)
+            << r.output;
+    }
+    r = Tool("info", "GLIBC_TUNABLES=glibc.malloc.hugetlb=0 ");
+    EXPECT_NE(r.output.find("huge-page malloc: off (GLIBC_TUNABLES=glibc.malloc.hugetlb=0)"),
+              std::string::npos)
+        << r.output;
+    // arguments with spaces survive the restart
+    std::string dir = OutputDir() + "/a folder with spaces";
+    std::filesystem::create_directories(dir);
+    std::filesystem::remove(dir + "/the triangle.png");
+    r = Tool("render triangle --size 16x16 --out '" + dir + "/the triangle.png'");
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_TRUE(std::filesystem::exists(dir + "/the triangle.png")) << r.output;
+}
+
 TEST(Tool, GalleryWritesAPageWithEveryDemo) {
     std::string dir = OutputDir() + "/gallery";
     Result r = Tool("gallery --size 32x32 --out " + dir);
