@@ -4,7 +4,10 @@
 // its quad and a glDrawArrays), frame for frame in turn on the same headless context, so both see the
 // same machine load; each frame ends with glFinish. Counters: both medians of wall-clock time and of
 // process CPU time (llvmpipe's rasterizer threads included), ours_x and ours_cpu_x (how many times
-// faster ours is: the median of the pairs' ratios) and the goal (at least 10).
+// faster ours is: the median of the pairs' ratios) and the goal (at least 10). floor_ms is the least
+// that any text drawn as a quad per string can cost here: the same lines' boxes filled with a constant
+// colour (no texture, no blending), one draw each; floor_x is the book's time over it, the most that
+// such text could be faster than the book's way on this machine.
 // The first argument is the number of strings per frame: 40 (a RenderText per line) or 1 (one string
 // with '\n' between the lines, so one draw call for the frame). The second is 1 when the text changes
 // every frame (a frame number starts each line), so that every string ours draws is new: each frame
@@ -52,6 +55,19 @@ const char *bookPixel = R"(
     void main() {
         pColor = vec4(color, texture(glyphImage, uv).r);
     }
+)";
+
+// The floor: each line's box (its width, ascender to descender) filled with one colour.
+const char *floorVertex = R"(
+    #version 410 core
+    in vec2 point;
+    uniform mat4 view;
+    void main() { gl_Position = view * vec4(point, 0, 1); }
+)";
+const char *floorPixel = R"(
+    #version 410 core
+    out vec4 pColor;
+    void main() { pColor = vec4(0, 0, 0, 1); }
 )";
 
 // The book's character set: one texture and the metrics of each printable ASCII character.
@@ -198,6 +214,30 @@ void TextFrame(benchmark::State &state) {
     auto bookFrame = [&] {
         for (int l = 0; l < kLines; l++) book.Render(lines[size_t(l)], 10, Baseline(l), black);
     };
+    // the floor's boxes, two triangles a line, in one buffer
+    std::vector<vec2> boxes;
+    Font &font = GetFont(kSize);
+    for (int l = 0; l < kLines; l++) {
+        float x0 = 10, x1 = 10 + font.TextWidth(lines[size_t(l)], kSize);
+        float y0 = Baseline(l) + font.Descender(kSize), y1 = Baseline(l) + font.Ascender(kSize);
+        for (vec2 p : {vec2(x0, y0), vec2(x1, y0), vec2(x1, y1), vec2(x0, y0), vec2(x1, y1), vec2(x0, y1)})
+            boxes.push_back(p);
+    }
+    GLuint floorProgram = LinkProgramViaCode(&floorVertex, &floorPixel), floorVao = 0, floorVbo = 0;
+    glGenVertexArrays(1, &floorVao);
+    glBindVertexArray(floorVao);
+    glGenBuffers(1, &floorVbo);
+    glBindBuffer(GL_ARRAY_BUFFER, floorVbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(boxes.size() * sizeof(vec2)), boxes.data(), GL_STATIC_DRAW);
+    VertexAttribPointer(floorProgram, "point", 2, 0, (void *)0);
+    glBindVertexArray(0);
+    auto floorFrame = [&] {
+        glUseProgram(floorProgram);
+        SetUniform(floorProgram, "view", ScreenMode(kTarget, kTarget));
+        glBindVertexArray(floorVao);
+        for (int l = 0; l < kLines; l++) glDrawArrays(GL_TRIANGLES, 6 * l, 6);
+        glBindVertexArray(0);
+    };
     int frame = 0;
     auto ourFrame = [&] {
         if (changing) {  // a new frame number at the start of every line (the glyph count stays)
@@ -216,7 +256,7 @@ void TextFrame(benchmark::State &state) {
                 RenderText(10, Baseline(l), black, kSize, "%s", lines[size_t(l)].c_str());
     };
     for (int warmUp = 0; warmUp < 3; warmUp++) TimeFrame(bookFrame), TimeFrame(ourFrame);
-    std::vector<double> bookWall, ourWall, wallRatios, bookCpu, ourCpu, cpuRatios;
+    std::vector<double> bookWall, ourWall, wallRatios, bookCpu, ourCpu, cpuRatios, floorWall, floorRatios;
     bool bookFirst = true;  // the order alternates, so neither side always follows the other
     for (auto _ : state) {
         Times b, o;
@@ -225,11 +265,16 @@ void TextFrame(benchmark::State &state) {
         else
             o = TimeFrame(ourFrame), b = TimeFrame(bookFrame);
         bookFirst = !bookFirst;
+        double least = TimeFrame(floorFrame).wall;
+        floorWall.push_back(least), floorRatios.push_back(b.wall / least);
         bookWall.push_back(b.wall), ourWall.push_back(o.wall), wallRatios.push_back(b.wall / o.wall);
         bookCpu.push_back(b.cpu), ourCpu.push_back(o.cpu), cpuRatios.push_back(b.cpu / o.cpu);
         state.SetIterationTime(o.wall);
     }
     book.Release();
+    glDeleteProgram(floorProgram);
+    glDeleteBuffers(1, &floorVbo);
+    glDeleteVertexArrays(1, &floorVao);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     state.counters["book_ms"] = 1e3 * Median(bookWall);
     state.counters["ours_ms"] = 1e3 * Median(ourWall);
@@ -238,6 +283,8 @@ void TextFrame(benchmark::State &state) {
     state.counters["ours_cpu_ms"] = 1e3 * Median(ourCpu);
     state.counters["ours_cpu_x"] = Median(cpuRatios);
     state.counters["goal_x"] = 10;
+    state.counters["floor_ms"] = 1e3 * Median(floorWall);
+    state.counters["floor_x"] = Median(floorRatios);
 }
 
 }  // namespace
