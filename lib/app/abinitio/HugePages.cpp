@@ -35,6 +35,10 @@ std::string WhyNot() {
 #elif defined(ABINITIO_SANITIZED)
     return "a sanitizer's malloc";
 #else
+    // valgrind does not follow the new process by default, so the restart would leave it watching nothing
+    const char *preload = std::getenv("LD_PRELOAD");
+    if (preload && std::string(preload).find("vgpreload") != std::string::npos)
+        return "running under valgrind";
     int major = 0, minor = 0;
     if (std::sscanf(gnu_get_libc_version(), "%d.%d", &major, &minor) != 2 || major < 2 ||
         (major == 2 && minor < 35))

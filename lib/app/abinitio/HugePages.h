@@ -11,8 +11,9 @@ namespace abinitio {
 
 // Replaces this process by the same program with the same arguments and glibc.malloc.hugetlb=1 in
 // GLIBC_TUNABLES, where that helps: Linux with glibc 2.35 or later, transparent huge pages in madvise
-// mode, no sanitizer, and GLIBC_TUNABLES not already naming glibc.malloc.hugetlb (so the new process
-// does not start again, and GLIBC_TUNABLES=glibc.malloc.hugetlb=0 opts out). Returns only if it did not.
+// mode, no sanitizer or valgrind, and GLIBC_TUNABLES not already naming glibc.malloc.hugetlb (so the new
+// process does not start again, and GLIBC_TUNABLES=glibc.malloc.hugetlb=0 opts out). Returns only if it did
+// not.
 void RestartWithHugePageMalloc(char **argv);
 
 // "on", or "off" and why, for `abinitio info`.
