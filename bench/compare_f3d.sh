@@ -69,20 +69,42 @@ echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "runs: $runs of each, alternating; medians in seconds, by the clock and in CPU time (user + system);"
 echo "ratios: the median of the runs' ratios (abinitio / the f3d run beside it), and their range"
+# Each round runs four commands: abinitio as shipped (it restarts itself with huge pages for malloc,
+# lib/app/abinitio/HugePages.h), abinitio without that restart, f3d, and f3d given the same huge pages,
+# so the table can say how much of the ratio is the allocator.
+kinds=(ours ours_small f3d f3d_huge)
+run_kind() {
+    case $1 in
+    ours) seconds "$build/abinitio" view "$work/$mesh" --out "$work/ours.png" --size 512x512 ;;
+    ours_small) seconds env GLIBC_TUNABLES=glibc.malloc.hugetlb=0 "$build/abinitio" view "$work/$mesh" \
+        --out "$work/ours.png" --size 512x512 ;;
+    f3d) seconds env DISPLAY=":$display" f3d --output "$work/f3d.png" --resolution 512,512 "$work/$mesh" ;;
+    f3d_huge) seconds env DISPLAY=":$display" GLIBC_TUNABLES=glibc.malloc.hugetlb=1 f3d --output "$work/f3d.png" \
+        --resolution 512,512 "$work/$mesh" ;;
+    esac
+}
+# prints "MESH LABEL wall ... ratio ..." for kind $1 over kind $2, labelled $3, with note $4
+compare() {
+    local -n a=wall_$1 b=wall_$2 ac=cpu_$1 bc=cpu_$2
+    read -r rw rwlo rwhi < <(ratios "${a[@]}" -- "${b[@]}")
+    read -r rc rclo rchi < <(ratios "${ac[@]}" -- "${bc[@]}")
+    printf '%-10s %-32s wall %5.2f s / %5.2f s, ratio %.2fx (%.2f-%.2f)   cpu %5.2f s / %5.2f s, ratio %.2fx (%.2f-%.2f)%s\n' \
+        "$mesh" "$3" "$(median "${a[@]}")" "$(median "${b[@]}")" "$rw" "$rwlo" "$rwhi" \
+        "$(median "${ac[@]}")" "$(median "${bc[@]}")" "$rc" "$rclo" "$rchi" "${4:-}"
+}
 for mesh in $meshes; do
-    ours=() theirs=() oursCpu=() theirsCpu=()
+    for k in "${kinds[@]}"; do declare -a "wall_$k=()" "cpu_$k=()"; done
     for _ in $(seq "$runs"); do
-        read -r wall cpu < <(seconds "$build/abinitio" view "$work/$mesh" --out "$work/ours.png" --size 512x512)
-        [[ -n $wall ]] || exit 1
-        ours+=("$wall") oursCpu+=("$cpu")
-        read -r wall cpu < <(seconds env DISPLAY=":$display" f3d --output "$work/f3d.png" --resolution 512,512 "$work/$mesh")
-        [[ -n $wall ]] || exit 1
-        theirs+=("$wall") theirsCpu+=("$cpu")
+        for k in "${kinds[@]}"; do
+            read -r wall cpu < <(run_kind "$k")
+            [[ -n $wall ]] || exit 1
+            declare -n w=wall_$k c=cpu_$k
+            w+=("$wall") c+=("$cpu")
+            unset -n w c
+        done
     done
-    a=$(median "${ours[@]}") f=$(median "${theirs[@]}") ac=$(median "${oursCpu[@]}") fc=$(median "${theirsCpu[@]}")
-    read -r rw rwlo rwhi < <(ratios "${ours[@]}" -- "${theirs[@]}")
-    read -r rc rclo rchi < <(ratios "${oursCpu[@]}" -- "${theirsCpu[@]}")
-    printf '%-10s wall: abinitio %6.2f s, f3d %6.2f s, ratio %.2fx (%.2f-%.2f)   cpu: abinitio %5.2f s, f3d %5.2f s, ratio %.2fx (%.2f-%.2f)   (goal <= 0.5x)\n' \
-        "$mesh" "$a" "$f" "$rw" "$rwlo" "$rwhi" "$ac" "$fc" "$rc" "$rclo" "$rchi"
+    compare ours f3d "abinitio / f3d" "   (goal <= 0.5x)"
+    compare ours f3d_huge "abinitio / f3d given huge pages"
+    compare ours_small f3d "abinitio without them / f3d"
 done
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"

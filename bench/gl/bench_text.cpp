@@ -17,6 +17,8 @@
 #include <ft2build.h>
 #include FT_FREETYPE_H
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -34,6 +36,16 @@ using namespace abinitio;
 namespace {
 
 constexpr int kLines = 40, kColumns = 90, kSize = 14, kTarget = 800;
+
+// Keeps freed memory in the process, so neither side's times depend on when glibc gives memory back:
+// the book's way has llvmpipe flush a scene for every glyph (each glBufferSubData of a buffer a queued
+// draw reads), and with glibc's default thresholds that cost 1.3 M page faults a run and moved its frame
+// from 12 to 48 ms between runs. Set before the first context is made; it makes the book's way faster.
+const bool steadyMalloc = [] {
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest
+    return true;
+}();
 
 // The book's text shaders (sec. 17.2): a quad's point and uv per vertex, the glyph's texture as opacity.
 const char *bookVertex = R"(
