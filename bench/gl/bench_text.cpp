@@ -5,9 +5,10 @@
 // same machine load; each frame ends with glFinish. Counters: both medians of wall-clock time and of
 // process CPU time (llvmpipe's rasterizer threads included), ours_x and ours_cpu_x (how many times
 // faster ours is: the median of the pairs' ratios) and the goal (at least 10). floor_ms is the least
-// that any text drawn as a quad per string can cost here: the same lines' boxes filled with a constant
-// colour (no texture, no blending), one draw each; floor_x is the book's time over it, the most that
-// such text could be faster than the book's way on this machine.
+// that antialiased text drawn as a quad per string can cost here: the same lines' boxes blended with a
+// constant colour and opacity (no texture), one draw each, since every pixel of such a box is read and
+// blended whatever its coverage; floor_x is the book's time over it, the most that such text could be
+// faster than the book's way on this machine.
 // The first argument is the number of strings per frame: 40 (a RenderText per line) or 1 (one string
 // with '\n' between the lines, so one draw call for the frame). The second is 1 when the text changes
 // every frame (a frame number starts each line), so that every string ours draws is new: each frame
@@ -69,7 +70,7 @@ const char *bookPixel = R"(
     }
 )";
 
-// The floor: each line's box (its width, ascender to descender) filled with one colour.
+// The floor: each line's box (its width, ascender to descender) blended with one colour.
 const char *floorVertex = R"(
     #version 410 core
     in vec2 point;
@@ -79,7 +80,7 @@ const char *floorVertex = R"(
 const char *floorPixel = R"(
     #version 410 core
     out vec4 pColor;
-    void main() { pColor = vec4(0, 0, 0, 1); }
+    void main() { pColor = vec4(0, 0, 0, .5); }
 )";
 
 // The book's character set: one texture and the metrics of each printable ASCII character.
@@ -247,7 +248,10 @@ void TextFrame(benchmark::State &state) {
         glUseProgram(floorProgram);
         SetUniform(floorProgram, "view", ScreenMode(kTarget, kTarget));
         glBindVertexArray(floorVao);
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
         for (int l = 0; l < kLines; l++) glDrawArrays(GL_TRIANGLES, 6 * l, 6);
+        glDisable(GL_BLEND);
         glBindVertexArray(0);
     };
     int frame = 0;
