@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The browser build's tests (ctest label web): every demo page that WebGL2 can run is loaded by
-headless Chromium from a server on 127.0.0.1, its canvas screenshotted and compared with the
-headless desktop render of the same demo (`abinitio render`, same size and time) within tolerances
+headless Chromium from a server on 127.0.0.1, in its default picture and in each of its variants
+(?variant=), its canvas screenshotted and compared with the headless desktop render of the same demo
+and variant (`abinitio render`, same size and time) within tolerances
 for a different rasterizer (SwiftShader against llvmpipe); pages of the demos that cannot run must
 say why. Then a key (Tab: the next variant) and a drag sent to a page as DOM events (through
 emscripten's GLFW, as a user's would be) must change the picture as the same input changes the
@@ -220,22 +221,25 @@ def main():
                 check(f"{demo} (not in the browser)", html.escape(why) in text and "cannot run" in text,
                       f"its page says why: {why}")
             continue
-        try:
-            ref = os.path.join(out, f"{demo}-desktop.png")
-            render(args.tool, ref, demo)
-            picture, url = web(demo, "", demo)
-            desktop = read_png(ref)
-            coarse = demo in COARSE
-            if coarse:
-                picture, desktop = block_average(picture), block_average(desktop)
-            mean, far = difference(picture, desktop)
-            limit = COARSE_MEAN_LIMIT if coarse else MEAN_LIMIT
-            ok = mean < limit and far < FAR_LIMIT
-            check(demo, ok, ("8x8 blocks (" + COARSE[demo] + "): " if coarse else "") +
-                  f"mean |diff| {mean:.2f} (< {limit}), pixels far apart {100 * far:.2f}% "
-                  f"(< {100 * FAR_LIMIT:.0f}%)" + ("" if ok else " -- " + explain(url)))
-        except (RuntimeError, ValueError, subprocess.TimeoutExpired) as e:
-            check(demo, False, str(e))
+        for variant in [""] + variants:
+            name = f"{demo}:{variant}" if variant else demo
+            tag = f"{demo}-{variant}" if variant else demo
+            try:
+                ref = os.path.join(out, f"{tag}-desktop.png")
+                render(args.tool, ref, demo, variant=variant)
+                picture, url = web(demo, f"&variant={variant}" if variant else "", tag)
+                desktop = read_png(ref)
+                coarse = demo in COARSE
+                if coarse:
+                    picture, desktop = block_average(picture), block_average(desktop)
+                mean, far = difference(picture, desktop)
+                limit = COARSE_MEAN_LIMIT if coarse else MEAN_LIMIT
+                ok = mean < limit and far < FAR_LIMIT
+                check(name, ok, ("8x8 blocks (" + COARSE[demo] + "): " if coarse else "") +
+                      f"mean |diff| {mean:.2f} (< {limit}), pixels far apart {100 * far:.2f}% "
+                      f"(< {100 * FAR_LIMIT:.0f}%)" + ("" if ok else " -- " + explain(url)))
+            except (RuntimeError, ValueError, subprocess.TimeoutExpired) as e:
+                check(name, False, str(e))
 
     # Input: a key and a drag sent to the page as DOM events change the picture as on the desktop.
     interactions = [
