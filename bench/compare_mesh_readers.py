@@ -30,7 +30,9 @@ RUNS = [
     ("STL malloc+fread, THP", "BM_StlGrid_malloc_fread_hugepages", {}),
 ]
 
-# (ours, peer, value, goal): the ratio ours / peer is to be at most goal
+# (ours, peer, value, goal): the ratio ours / peer is to be at most goal (None: shown for reference; the
+# issue's STL goals are against the plain malloc+fread, and the huge-page floor skips the page faults
+# that any reader writing 4 KB pages pays)
 GOALS = [
     ("abinitio", "fast_obj", "real_time", 1.0),
     ("abinitio", "fast_obj", "peak_rss_MB", 1.5),
@@ -39,8 +41,8 @@ GOALS = [
     ("abinitio", "rapidobj", "real_time", 1.0),
     ("STL abinitio", "STL malloc+fread", "real_time", 1.1),
     ("STL welded", "STL malloc+fread", "real_time", 1.5),
-    ("STL abinitio", "STL malloc+fread, THP", "real_time", 1.1),
-    ("STL welded", "STL malloc+fread, THP", "real_time", 1.5),
+    ("STL abinitio", "STL malloc+fread, THP", "real_time", None),
+    ("STL welded", "STL malloc+fread, THP", "real_time", None),
 ]
 
 
@@ -86,7 +88,10 @@ def main():
             line = "  %-22s / %-22s %-12s %5.2f (%.2f-%.2f)" % (ours, peer, value, r, lo, hi)
             if value == "real_time" and peer != "rapidobj":  # its parsing threads are not in its CPU time
                 line += "  cpu %5.2f (%.2f-%.2f)" % per_round("cpu_time")
-            print(line + "  (goal <= %.2f: %s)" % (goal, "met" if r <= goal else "NOT met"))
+            if goal is None:
+                print(line + "  (for reference)")
+            else:
+                print(line + "  (goal <= %.2f: %s)" % (goal, "met" if r <= goal else "NOT met"))
     print("load average after: %s" % " ".join(open("/proc/loadavg").read().split()[:3]))
 
 
