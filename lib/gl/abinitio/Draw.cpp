@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdio>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -76,19 +77,17 @@ const char *lineGeometryShader = R"(
 )";
 
 // Coverage falls from 1 to 0 over the pixel straddling the outline, so the summed coverage across
-// the line is its width.
-const char *linePixelShader = R"(
-    #version 410 core
+// the line is its width. The body of both line pixel shaders: each says where its pixel comes from.
+const char *linePixelBody = R"(
     flat in vec2 end1, end2;
     flat in vec3 color1, color2;
-    noperspective in vec2 pixel;
     uniform float halfWidth, opacity;
     out vec4 pColor;
-    void main() {
+    void Shade(vec2 px) {
         vec2 d = end2 - end1;
         float len2 = dot(d, d);
-        float t = len2 > 0 ? clamp(dot(pixel - end1, d) / len2, 0, 1) : 0;
-        float coverage = clamp(halfWidth + .5 - length(pixel - end1 - t * d), 0, 1);
+        float t = len2 > 0 ? clamp(dot(px - end1, d) / len2, 0, 1) : 0;
+        float coverage = clamp(halfWidth + .5 - length(px - end1 - t * d), 0, 1);
         if (coverage <= 0) discard;
         pColor = vec4(mix(color1, color2, t), coverage * opacity);
     }
@@ -118,15 +117,14 @@ const char *diskGeometryShader = R"(
     }
 )";
 
-// ringHalfWidth 0 is a solid disk; otherwise only a band of that half-width inside the rim.
-const char *diskPixelShader = R"(
-    #version 410 core
-    noperspective in vec2 offset;
+// ringHalfWidth 0 is a solid disk; otherwise only a band of that half-width inside the rim. The body
+// of both disk pixel shaders: each says where its offset from the centre comes from.
+const char *diskPixelBody = R"(
     flat in vec3 color;
     uniform float radius, ringHalfWidth, opacity;
     out vec4 pColor;
-    void main() {
-        float d = length(offset);
+    void Shade(vec2 px) {
+        float d = length(px);
         float coverage = ringHalfWidth > 0 ? clamp(ringHalfWidth + .5 - abs(d - (radius - ringHalfWidth)), 0, 1)
                                            : clamp(radius + .5 - d, 0, 1);
         if (coverage <= 0) discard;
@@ -171,24 +169,6 @@ const char *expandedLineVertexShader = R"(
     }
 )";
 
-const char *expandedLinePixelShader = R"(
-    #version 410 core
-    flat in vec2 end1, end2;
-    flat in vec3 color1, color2;
-    in vec3 pixelW;
-    uniform float halfWidth, opacity;
-    out vec4 pColor;
-    void main() {
-        vec2 pixel = pixelW.xy / pixelW.z;
-        vec2 d = end2 - end1;
-        float len2 = dot(d, d);
-        float t = len2 > 0 ? clamp(dot(pixel - end1, d) / len2, 0, 1) : 0;
-        float coverage = clamp(halfWidth + .5 - length(pixel - end1 - t * d), 0, 1);
-        if (coverage <= 0) discard;
-        pColor = vec4(mix(color1, color2, t), coverage * opacity);
-    }
-)";
-
 const char *expandedDiskVertexShader = R"(
     #version 410 core
     layout(location = 0) in vec3 pointA;
@@ -210,20 +190,14 @@ const char *expandedDiskVertexShader = R"(
     }
 )";
 
-const char *expandedDiskPixelShader = R"(
-    #version 410 core
-    in vec3 offsetW;
-    flat in vec3 color;
-    uniform float radius, ringHalfWidth, opacity;
-    out vec4 pColor;
-    void main() {
-        float d = length(offsetW.xy / offsetW.z);
-        float coverage = ringHalfWidth > 0 ? clamp(ringHalfWidth + .5 - abs(d - (radius - ringHalfWidth)), 0, 1)
-                                           : clamp(radius + .5 - d, 0, 1);
-        if (coverage <= 0) discard;
-        pColor = vec4(color, coverage * opacity);
-    }
-)";
+// The pixel shaders of lines and disks: a body and where its pixel (or offset from the centre) comes
+// from, a geometry shader's noperspective varying or, expanded (ES), one divided back from (v * w, w).
+std::string PixelShader(const char *body, const char *name, bool expanded) {
+    std::string n = name, w = n + "W";
+    std::string in = expanded ? "in vec3 " + w + ";\n" : "noperspective in vec2 " + n + ";\n";
+    std::string at = expanded ? w + ".xy / " + w + ".z" : n;
+    return "#version 410 core\n" + in + body + "void main() { Shade(" + at + "); }\n";
+}
 
 // The corners of the segments (p[i], p[i+1]) as two triangles each, in the strip order the
 // geometry shader emits (0 1 2, 2 1 3).
@@ -308,9 +282,12 @@ bool Drawer::Ready() {
     if (failed) return false;
     triangles.Reset(LinkProgramViaCode(&vertexShader, &trianglePixelShader));
     expanded = ContextIsES();
+    std::string linePixel = PixelShader(linePixelBody, "pixel", expanded),
+                diskPixel = PixelShader(diskPixelBody, "offset", expanded);
+    const char *linePixelShader = linePixel.c_str(), *diskPixelShader = diskPixel.c_str();
     if (expanded) {  // no geometry shaders: the corners come from the CPU (see expandedLineVertexShader)
-        lines.Reset(LinkProgramViaCode(&expandedLineVertexShader, &expandedLinePixelShader));
-        disks.Reset(LinkProgramViaCode(&expandedDiskVertexShader, &expandedDiskPixelShader));
+        lines.Reset(LinkProgramViaCode(&expandedLineVertexShader, &linePixelShader));
+        disks.Reset(LinkProgramViaCode(&expandedDiskVertexShader, &diskPixelShader));
     } else {
         lines.Reset(
             LinkProgramViaCode(&vertexShader, nullptr, nullptr, &lineGeometryShader, &linePixelShader));
