@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <string>
 #include <utility>
 
 #include "abinitio/MeshBasics.h"
@@ -41,37 +42,46 @@ const char *meshVertexShader = R"(
     }
 )";
 
-// Phong lighting in eye space (eye at the origin). Faceted: the cross product of the screen-space
-// derivatives of the position is the plane's normal, constant over each triangle (sec 15.3); it always
-// faces the viewer (screen x cross screen y), so one-sided lighting flips it on back faces.
-const char *meshPixelShader = R"(
-    #version 410 core
-    centroid in vec3 vPoint, vNormal, vObject;
-    in vec2 vUv;
-    in vec3 vFacetPoint;
+// Phong lighting in eye space (eye at the origin), the part of the mesh and soup pixel shaders both
+// have. Faceted: the cross product of the screen-space derivatives of the position is the plane's
+// normal, constant over each triangle (sec 15.3); it always faces the viewer (screen x cross screen
+// y), so one-sided lighting flips it on back faces.
+const char *lighting = R"(
     out vec4 pColor;
     uniform vec3 light, color;
     uniform float amb, dif, spc, shininess;
-    uniform bool faceted, twoSided, useTexture, useCleaver;
+    uniform bool twoSided;
+    vec3 FacetNormal(vec3 p) {
+        vec3 N = normalize(cross(dFdx(p), dFdy(p)));   // faces the viewer on every triangle
+        return !twoSided && !gl_FrontFacing ? -N : N;  // one-sided: a back face points away
+    }
+    vec4 Lit(vec3 N, vec3 p, vec3 base) {
+        vec3 L = normalize(light - p);
+        vec3 E = normalize(-p);  // point to eye
+        vec3 R = reflect(-L, N);
+        float d = max(0, dot(N, L));
+        float s = d > 0 ? pow(max(0, dot(R, E)), shininess) : 0;
+        return vec4(clamp(base * (amb + dif * d) + spc * s * vec3(1), 0, 1), 1);
+    }
+)";
+
+const char *meshPixelMain = R"(
+    centroid in vec3 vPoint, vNormal, vObject;
+    in vec2 vUv;
+    in vec3 vFacetPoint;
+    uniform bool faceted, useTexture, useCleaver;
     uniform vec4 cleaver;
     uniform sampler2D textureImage;
     void main() {
         if (useCleaver && dot(cleaver, vec4(vObject, 1)) > 0) discard;
         vec3 N;
         if (faceted) {
-            N = normalize(cross(dFdx(vFacetPoint), dFdy(vFacetPoint)));  // faces the viewer on every triangle
-            if (!twoSided && !gl_FrontFacing) N = -N;           // one-sided: a back face points away
+            N = FacetNormal(vFacetPoint);
         } else {
             N = normalize(vNormal);                    // interpolated normals are not unit length
             if (twoSided && !gl_FrontFacing) N = -N;   // two-sided: light the back as if it faced us
         }
-        vec3 L = normalize(light - vPoint);
-        vec3 E = normalize(-vPoint);              // point to eye
-        vec3 R = reflect(-L, N);
-        float d = max(0, dot(N, L));
-        float s = d > 0 ? pow(max(0, dot(R, E)), shininess) : 0;
-        vec3 base = useTexture ? texture(textureImage, vUv).rgb : color;
-        pColor = vec4(clamp(base * (amb + dif * d) + spc * s * vec3(1), 0, 1), 1);
+        pColor = Lit(N, vPoint, useTexture ? texture(textureImage, vUv).rgb : color);
     }
 )";
 
@@ -88,24 +98,52 @@ const char *soupVertexShader = R"(
         gl_Position = persp * vec4(vPoint, 1);
     }
 )";
-const char *soupPixelShader = R"(
-    #version 410 core
+const char *soupPixelMain = R"(
     in vec3 vPoint;
-    out vec4 pColor;
-    uniform vec3 light, color;
-    uniform float amb, dif, spc, shininess;
-    uniform bool twoSided;
-    void main() {
-        vec3 N = normalize(cross(dFdx(vPoint), dFdy(vPoint)));  // faces the viewer on every triangle
-        if (!twoSided && !gl_FrontFacing) N = -N;               // one-sided: a back face points away
-        vec3 L = normalize(light - vPoint);
-        vec3 E = normalize(-vPoint);
-        vec3 R = reflect(-L, N);
-        float d = max(0, dot(N, L));
-        float s = d > 0 ? pow(max(0, dot(R, E)), shininess) : 0;
-        pColor = vec4(clamp(color * (amb + dif * d) + spc * s * vec3(1), 0, 1), 1);
-    }
+    void main() { pColor = Lit(FacetNormal(vPoint), vPoint, color); }
 )";
+
+// Links a vertex shader with the pixel shader made of the shared lighting and main.
+GLuint LinkLit(const char *vertexShader, const char *pixelMain) {
+    std::string pixel = std::string("#version 410 core\n") + lighting + pixelMain;
+    const char *pixelShader = pixel.c_str();
+    return LinkProgramViaCode(&vertexShader, &pixelShader);
+}
+
+// Uses the program and sets the uniforms the mesh and soup shaders share: transforms and lighting.
+void UseLit(GLuint program, const MeshStyle &style, const mat4 &modelview, const mat4 &persp) {
+    glUseProgram(program);
+    SetUniform(program, "modelview", modelview);
+    SetUniform(program, "persp", persp);
+    SetUniform(program, "light", style.light);
+    SetUniform(program, "color", style.color);
+    SetUniform(program, "amb", style.ambient);
+    SetUniform(program, "dif", style.diffuse);
+    SetUniform(program, "spc", style.specular);
+    SetUniform(program, "shininess", style.shininess);
+    SetUniform(program, "twoSided", style.twoSided);
+}
+
+// Draws with the vertex array bound and back faces culled if asked (counter-clockwise front faces,
+// sec 15.4), then unbinds it and puts GL_CULL_FACE back as it was.
+template <class DrawCall>
+void DrawCulled(const VertexArray &vao, bool cullBackFaces, DrawCall draw) {
+    GLboolean wasCulling = glIsEnabled(GL_CULL_FACE);
+    if (cullBackFaces) {
+        glFrontFace(GL_CCW);     // front faces are counter-clockwise
+        glEnable(GL_CULL_FACE);  // do not rasterize back faces
+        glCullFace(GL_BACK);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
+    vao.Bind();
+    draw();
+    glBindVertexArray(0);
+    if (wasCulling)
+        glEnable(GL_CULL_FACE);
+    else
+        glDisable(GL_CULL_FACE);
+}
 
 // Lower-case extension of a file name, with the dot ("" if none).
 std::string Extension(const std::string &name) {
@@ -330,23 +368,14 @@ void Mesh::Display(const mat4 &view, const mat4 &persp) const {
     if (TriangleCount() == 0 || !vao) return;
     if (soup && !style.useCleaver) return DisplaySoup(view * toWorld, persp);
     if (!program) {
-        program.Reset(LinkProgramViaCode(&meshVertexShader, &meshPixelShader));
+        program.Reset(LinkLit(meshVertexShader, meshPixelMain));
         if (!program) return;
     }
     mat4 modelview = view * toWorld;
     bool textured = style.useTexture && texture && !uvs.empty();
-    glUseProgram(program);
-    SetUniform(program, "modelview", modelview);
-    SetUniform(program, "persp", persp);
+    UseLit(program, style, modelview, persp);
     SetUniform(program, "normalMatrix", NormalMatrix(modelview));
-    SetUniform(program, "light", style.light);
-    SetUniform(program, "color", style.color);
-    SetUniform(program, "amb", style.ambient);
-    SetUniform(program, "dif", style.diffuse);
-    SetUniform(program, "spc", style.specular);
-    SetUniform(program, "shininess", style.shininess);
     SetUniform(program, "faceted", style.faceted || soup);  // a soup has no normals to smooth with
-    SetUniform(program, "twoSided", style.twoSided);
     SetUniform(program, "useTexture", textured);
     SetUniform(program, "useCleaver", style.useCleaver);
     SetUniform(program, "cleaver", style.cleaver);
@@ -355,56 +384,21 @@ void Mesh::Display(const mat4 &view, const mat4 &persp) const {
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, texture);
     }
-    GLboolean wasCulling = glIsEnabled(GL_CULL_FACE);
-    if (style.cullBackFaces) {
-        glFrontFace(GL_CCW);     // front faces are counter-clockwise
-        glEnable(GL_CULL_FACE);  // do not rasterize back faces
-        glCullFace(GL_BACK);
-    } else {
-        glDisable(GL_CULL_FACE);
-    }
-    vao.Bind();
-    if (soup)
-        glDrawArrays(GL_TRIANGLES, 0, GLsizei(points.size()));
-    else
-        glDrawElements(GL_TRIANGLES, GLsizei(3 * triangles.size()), GL_UNSIGNED_INT, nullptr);
-    glBindVertexArray(0);
-    if (wasCulling)
-        glEnable(GL_CULL_FACE);
-    else
-        glDisable(GL_CULL_FACE);
+    DrawCulled(vao, style.cullBackFaces, [&] {
+        if (soup)
+            glDrawArrays(GL_TRIANGLES, 0, GLsizei(points.size()));
+        else
+            glDrawElements(GL_TRIANGLES, GLsizei(3 * triangles.size()), GL_UNSIGNED_INT, nullptr);
+    });
 }
 
 void Mesh::DisplaySoup(const mat4 &modelview, const mat4 &persp) const {
     if (!soupProgram) {
-        soupProgram.Reset(LinkProgramViaCode(&soupVertexShader, &soupPixelShader));
+        soupProgram.Reset(LinkLit(soupVertexShader, soupPixelMain));
         if (!soupProgram) return;
     }
-    glUseProgram(soupProgram);
-    SetUniform(soupProgram, "modelview", modelview);
-    SetUniform(soupProgram, "persp", persp);
-    SetUniform(soupProgram, "light", style.light);
-    SetUniform(soupProgram, "color", style.color);
-    SetUniform(soupProgram, "amb", style.ambient);
-    SetUniform(soupProgram, "dif", style.diffuse);
-    SetUniform(soupProgram, "spc", style.specular);
-    SetUniform(soupProgram, "shininess", style.shininess);
-    SetUniform(soupProgram, "twoSided", style.twoSided);
-    GLboolean wasCulling = glIsEnabled(GL_CULL_FACE);
-    if (style.cullBackFaces) {
-        glFrontFace(GL_CCW);
-        glEnable(GL_CULL_FACE);
-        glCullFace(GL_BACK);
-    } else {
-        glDisable(GL_CULL_FACE);
-    }
-    vao.Bind();
-    glDrawArrays(GL_TRIANGLES, 0, GLsizei(points.size()));
-    glBindVertexArray(0);
-    if (wasCulling)
-        glEnable(GL_CULL_FACE);
-    else
-        glDisable(GL_CULL_FACE);
+    UseLit(soupProgram, style, modelview, persp);
+    DrawCulled(vao, style.cullBackFaces, [&] { glDrawArrays(GL_TRIANGLES, 0, GLsizei(points.size())); });
 }
 
 void Mesh::AddChild(Mesh *child) {
