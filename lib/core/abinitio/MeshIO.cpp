@@ -295,6 +295,28 @@ private:
     }
 };
 
+// The STL readers' skeleton: clear() empties the outputs (again on any failure, an exception
+// included); the file is opened and told binary or ASCII by its size; a binary one goes to
+// fromBinary(file), which reads its pieces, and an ASCII one is parsed whole into points and facet
+// normals, three a facet, for fromAscii(points, normals) to keep.
+template <class Clear, class FromBinary, class FromAscii>
+bool ReadStlWith(const std::string &filename, std::string *error, Clear clear, FromBinary fromBinary,
+                 FromAscii fromAscii) {
+    clear();
+    return Guarded(
+        filename, error,
+        [&] {
+            StlFile file;
+            if (!OpenStl(filename, file, error)) return false;
+            if (file.binary) return fromBinary(file);
+            std::vector<vec3> points, normals;
+            if (!ReadAsciiStl(filename, points, normals, error)) return false;
+            fromAscii(points, normals);
+            return true;
+        },
+        clear);
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------- public: STL
@@ -302,14 +324,9 @@ private:
 // Reads an ASCII or binary STL as triangle triplets with per-vertex facet normals.
 bool ReadSTL(const std::string &filename, std::vector<vec3> &points, std::vector<vec3> &normals,
              std::string *error) {
-    points.clear();
-    normals.clear();
-    return Guarded(
-        filename, error,
-        [&] {
-            StlFile file;
-            if (!OpenStl(filename, file, error)) return false;
-            if (!file.binary) return ReadAsciiStl(filename, points, normals, error);
+    return ReadStlWith(
+        filename, error, [&] { points.clear(), normals.clear(); },
+        [&](const StlFile &file) {
             ReserveLarge(points, size_t(file.n) * 3);
             ReserveLarge(normals, size_t(file.n) * 3);
             return ForEachBinaryPiece(file, filename, error, [&](const float *f, uint32_t m, uint32_t) {
@@ -321,21 +338,14 @@ bool ReadSTL(const std::string &filename, std::vector<vec3> &points, std::vector
                 }
             });
         },
-        [&] { points.clear(), normals.clear(); });
+        [&](std::vector<vec3> &p, std::vector<vec3> &n) { points.swap(p), normals.swap(n); });
 }
 
 // Reads an STL's points only, three a facet, straight from the pieces into points.
 bool ReadSTLPoints(const std::string &filename, std::vector<vec3> &points, std::string *error) {
-    points.clear();
-    return Guarded(
-        filename, error,
-        [&] {
-            StlFile file;
-            if (!OpenStl(filename, file, error)) return false;
-            if (!file.binary) {
-                std::vector<vec3> normals;
-                return ReadAsciiStl(filename, points, normals, error);
-            }
+    return ReadStlWith(
+        filename, error, [&] { points.clear(); },
+        [&](const StlFile &file) {
             ReserveLarge(points, size_t(file.n) * 3);
             return ForEachBinaryPiece(file, filename, error, [&](const float *f, uint32_t m, uint32_t) {
                 for (const float *end = f + 12 * size_t(m); f < end; f += 12)
@@ -343,29 +353,15 @@ bool ReadSTLPoints(const std::string &filename, std::vector<vec3> &points, std::
                         points.push_back(vec3(f + 9));
             });
         },
-        [&] { points.clear(); });
+        [&](std::vector<vec3> &p, std::vector<vec3> &) { points.swap(p); });
 }
 
 // Reads an STL as an indexed mesh with identical points welded as they are read.
 bool ReadSTL(const std::string &filename, std::vector<vec3> &points, std::vector<int3> &triangles,
              std::string *error) {
-    points.clear();
-    triangles.clear();
-    return Guarded(
-        filename, error,
-        [&] {
-            StlFile file;
-            if (!OpenStl(filename, file, error)) return false;
-            if (!file.binary) {
-                std::vector<vec3> all, normals;
-                if (!ReadAsciiStl(filename, all, normals, error)) return false;
-                PointWelder weld(points, all.size() / 6 + 16);
-                for (size_t i = 0; i < all.size(); i += 3) {
-                    int a = weld.Add(&all[i].x), b = weld.Add(&all[i + 1].x);  // in order: numbered as seen
-                    triangles.push_back(int3(a, b, weld.Add(&all[i + 2].x)));
-                }
-                return true;
-            }
+    return ReadStlWith(
+        filename, error, [&] { points.clear(), triangles.clear(); },
+        [&](const StlFile &file) {
             // a closed mesh has about half as many points as triangles; a triangle soup three times as many
             ReserveLarge(points, size_t(file.n) * 3);
             ReserveLarge(triangles, file.n);
@@ -374,7 +370,13 @@ bool ReadSTL(const std::string &filename, std::vector<vec3> &points, std::vector
                 weld.AddTriangles(f, m, triangles);
             });
         },
-        [&] { points.clear(), triangles.clear(); });
+        [&](std::vector<vec3> &all, std::vector<vec3> &) {
+            PointWelder weld(points, all.size() / 6 + 16);
+            for (size_t i = 0; i < all.size(); i += 3) {
+                int a = weld.Add(&all[i].x), b = weld.Add(&all[i + 1].x);  // in order: numbered as seen
+                triangles.push_back(int3(a, b, weld.Add(&all[i + 2].x)));
+            }
+        });
 }
 
 // Writes an indexed mesh as binary or ASCII STL.
