@@ -23,6 +23,26 @@ namespace {
 
 TextStats stats;
 
+// A new coverage texture (one byte a texel, GL_R8) of w x h texels, clamped to its edge and filtered
+// as asked, made on unit 0; the caller's active unit and unit 0's binding are put back.
+Texture CoverageTexture(int w, int h, const uint8_t *texels, GLint filter) {
+    GLint activeUnit = 0, bound = 0;
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &activeUnit);
+    glActiveTexture(GL_TEXTURE0);
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+    Texture t;
+    t.Create();
+    glBindTexture(GL_TEXTURE_2D, t);
+    UploadTexels(GL_R8, w, h, GL_RED, texels);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, GLuint(bound));
+    glActiveTexture(GLenum(activeUnit));
+    return t;
+}
+
 const char *vertexShader = R"(
     #version 410 core
     in vec3 point;
@@ -283,23 +303,7 @@ bool Font::Build(const std::string &fontFile, int height, std::string *error) {
                  " pixels needs a larger atlas than GL allows";
         return false;
     }
-    // Upload on unit 0, then put back whatever the caller had bound there.
-    GLint activeUnit = 0, bound = 0, alignment = 4;
-    glGetIntegerv(GL_ACTIVE_TEXTURE, &activeUnit);
-    glActiveTexture(GL_TEXTURE0);
-    glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
-    glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
-    atlas.Create();
-    glBindTexture(GL_TEXTURE_2D, atlas);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, w, h, 0, GL_RED, GL_UNSIGNED_BYTE, texels.data());
-    glPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glBindTexture(GL_TEXTURE_2D, GLuint(bound));
-    glActiveTexture(GLenum(activeUnit));
+    atlas = CoverageTexture(w, h, texels.data(), GL_LINEAR);
     std::copy(loaded, loaded + 256, glyphs);
     file = fontFile, pixelHeight = height, atlasWidth = w, atlasHeight = h;
     ascender = asc, descender = desc, lineHeight = line;
@@ -391,24 +395,7 @@ void Font::Compose(std::string_view text, CachedString &s) const {
             for (int c = 0; c < p.g->width; c++)
                 dst[c] = uint8_t(dst[c] + src[c] - (dst[c] * src[c] + 127) / 255);
         }
-    GLint activeUnit = 0, bound = 0, alignment = 4;
-    glGetIntegerv(GL_ACTIVE_TEXTURE, &activeUnit);
-    glActiveTexture(GL_TEXTURE0);
-    glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
-    glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
-    Texture t;
-    t.Create();
-    glBindTexture(GL_TEXTURE_2D, t);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, s.width, s.height, 0, GL_RED, GL_UNSIGNED_BYTE, texels.data());
-    glPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glBindTexture(GL_TEXTURE_2D, GLuint(bound));
-    glActiveTexture(GLenum(activeUnit));
-    s.texture = std::move(t);
+    s.texture = CoverageTexture(s.width, s.height, texels.data(), GL_NEAREST);
     stats.stringsComposed++;
 }
 

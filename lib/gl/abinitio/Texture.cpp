@@ -8,6 +8,19 @@
 
 namespace abinitio {
 
+// Rows of 1- and 3-channel images need not be 4-byte multiples (the default alignment would skew them),
+// and a pixel unpack buffer the caller left bound would turn the pointer into an offset into it.
+void UploadTexels(GLint internalFormat, int width, int height, GLenum format, const void *texels) {
+    GLint alignment = 4, unpackBuffer = 0;
+    glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
+    glGetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &unpackBuffer);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    if (unpackBuffer) glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+    glTexImage2D(GL_TEXTURE_2D, 0, internalFormat, width, height, 0, format, GL_UNSIGNED_BYTE, texels);
+    if (unpackBuffer) glBindBuffer(GL_PIXEL_UNPACK_BUFFER, GLuint(unpackBuffer));
+    glPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
+}
+
 Texture LoadTexture(const uint8_t *pixels, int width, int height, int channels, int unit, bool mipmap) {
     GLint maxSize = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
@@ -23,13 +36,7 @@ Texture LoadTexture(const uint8_t *pixels, int width, int height, int channels, 
     texture.Create();
     glActiveTexture(GL_TEXTURE0 + unit);
     glBindTexture(GL_TEXTURE_2D, texture);
-    // Rows of 1- and 3-channel images need not be 4-byte multiples (the default alignment would skew them).
-    GLint alignment = 4;
-    glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GLint(internalFormats[channels - 1]), width, height, 0,
-                 formats[channels - 1], GL_UNSIGNED_BYTE, pixels);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
+    UploadTexels(GLint(internalFormats[channels - 1]), width, height, formats[channels - 1], pixels);
     // Grey (and grey-alpha) images read as grey in shaders, not as red.
     if (channels <= 2) {
         GLint swizzle[] = {GL_RED, GL_RED, GL_RED, channels == 1 ? GL_ONE : GL_GREEN};

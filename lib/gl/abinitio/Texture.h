@@ -19,6 +19,10 @@ namespace abinitio {
 // (with a message on stderr) if the arguments are unusable or larger than GL_MAX_TEXTURE_SIZE.
 [[nodiscard]] Texture LoadTexture(const uint8_t *pixels, int width, int height, int channels, int unit = 0,
                                   bool mipmap = true);
+// Fills level 0 of the texture bound to GL_TEXTURE_2D on the active unit with width x height tightly
+// packed 8-bit texels of the format (GL_RED, GL_RG, GL_RGB, GL_RGBA), rows bottom-up: the unpack
+// alignment is 1 and no GL_PIXEL_UNPACK_BUFFER is bound while it reads them (both put back after).
+void UploadTexels(GLint internalFormat, int width, int height, GLenum format, const void *texels);
 // A texture of an RGBA image.
 [[nodiscard]] Texture LoadTexture(const Image &image, int unit = 0, bool mipmap = true);
 // A texture read from a PNG, JPEG, TGA or BMP file. If the file is missing or malformed the message
