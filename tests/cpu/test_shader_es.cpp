@@ -80,6 +80,27 @@ TEST(ShaderES, UniformInitializersBecomeDefaults) {
     EXPECT_EQ(std::count(body.begin(), body.end(), '\n'), 7);
 }
 
+// uint and uvecN defaults are set with glUniformNuiv: ES refuses the iv forms for unsigned uniforms.
+TEST(ShaderES, EachUniformTypeIsSetByItsOwnFamily) {
+    EXPECT_EQ(UniformKindOf("float"), UniformKind::Float);
+    EXPECT_EQ(UniformKindOf("vec3"), UniformKind::Float);
+    EXPECT_EQ(UniformKindOf("int"), UniformKind::Int);
+    EXPECT_EQ(UniformKindOf("ivec2"), UniformKind::Int);
+    EXPECT_EQ(UniformKindOf("bool"), UniformKind::Int);
+    EXPECT_EQ(UniformKindOf("bvec4"), UniformKind::Int);
+    EXPECT_EQ(UniformKindOf("uint"), UniformKind::Uint);
+    EXPECT_EQ(UniformKindOf("uvec2"), UniformKind::Uint);
+    EXPECT_EQ(UniformKindOf("uvec4"), UniformKind::Uint);
+    EXPECT_EQ(UniformKindOf("mat3"), UniformKind::Matrix);
+    EXPECT_EQ(UniformKindOf("sampler2D"), UniformKind::None);
+    ESShader es =
+        ShaderToES("#version 410 core\nuniform uvec2 cells = uvec2(3u, 4u);\n", ShaderStage::Fragment);
+    EXPECT_TRUE(es.error.empty()) << es.error;
+    ASSERT_EQ(es.defaults.size(), 1u);
+    EXPECT_EQ(es.defaults[0].type, "uvec2");
+    EXPECT_EQ(es.defaults[0].values, (std::vector<float>{3, 4}));
+}
+
 TEST(ShaderES, InitializerThatIsNotALiteralIsAnError) {
     ESShader es = ShaderToES("#version 410 core\nuniform float a = 2 * 3;\n", ShaderStage::Fragment);
     EXPECT_NE(es.error.find("uniform float a"), std::string::npos) << es.error;

@@ -362,6 +362,14 @@ int ComponentCount(const std::string &type) {
     return 0;
 }
 
+UniformKind UniformKindOf(const std::string &type) {
+    if (ComponentCount(type) == 0) return UniformKind::None;
+    if (type.compare(0, 3, "mat") == 0) return UniformKind::Matrix;
+    if (type == "float" || type[0] == 'v') return UniformKind::Float;
+    if (type == "uint" || type[0] == 'u') return UniformKind::Uint;
+    return UniformKind::Int;
+}
+
 ESShader ShaderToES(const std::string &code, ShaderStage stage) {
     ESShader out;
     std::string mask = WithoutComments(code);

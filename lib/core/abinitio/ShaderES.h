@@ -29,4 +29,10 @@ ESShader ShaderToES(const std::string &code, ShaderStage stage);
 // How many floats a GLSL type has (float 1, vec3 3, mat4 16, bool 1, ...), or 0 for another type.
 int ComponentCount(const std::string &type);
 
+// Which glUniform family sets a uniform of a GLSL type: Float glUniformNfv (float, vecN), Int
+// glUniformNiv (int, ivecN, bool, bvecN), Uint glUniformNuiv (uint, uvecN: ES refuses the iv forms
+// for them), Matrix glUniformMatrixNfv (matN); None for another type.
+enum class UniformKind { None, Float, Int, Uint, Matrix };
+UniformKind UniformKindOf(const std::string &type);
+
 }  // namespace abinitio

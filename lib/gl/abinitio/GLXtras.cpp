@@ -104,25 +104,37 @@ void SetESDefaults(GLuint program, std::initializer_list<GLuint> shaders) {
             GLint l = glGetUniformLocation(program, d.name.c_str());
             if (l < 0) continue;
             const std::vector<float> &v = d.values;
-            std::vector<GLint> iv(v.begin(), v.end());
-            char kind = d.type[0];
-            if (d.type.compare(0, 3, "mat") == 0) {
-                int side = d.type[3] - '0';
-                if (side == 2) glUniformMatrix2fv(l, 1, GL_FALSE, v.data());
-                if (side == 3) glUniformMatrix3fv(l, 1, GL_FALSE, v.data());
-                if (side == 4) glUniformMatrix4fv(l, 1, GL_FALSE, v.data());
-            } else if (kind == 'f' || kind == 'v') {
-                if (v.size() == 1) glUniform1fv(l, 1, v.data());
-                if (v.size() == 2) glUniform2fv(l, 1, v.data());
-                if (v.size() == 3) glUniform3fv(l, 1, v.data());
-                if (v.size() == 4) glUniform4fv(l, 1, v.data());
-            } else if (d.type == "uint") {
-                glUniform1ui(l, GLuint(v[0]));
-            } else {  // int, bool, ivecN, bvecN
-                if (v.size() == 1) glUniform1iv(l, 1, iv.data());
-                if (v.size() == 2) glUniform2iv(l, 1, iv.data());
-                if (v.size() == 3) glUniform3iv(l, 1, iv.data());
-                if (v.size() == 4) glUniform4iv(l, 1, iv.data());
+            GLsizei n = GLsizei(v.size());
+            switch (UniformKindOf(d.type)) {
+                case UniformKind::Matrix:
+                    if (n == 4) glUniformMatrix2fv(l, 1, GL_FALSE, v.data());
+                    if (n == 9) glUniformMatrix3fv(l, 1, GL_FALSE, v.data());
+                    if (n == 16) glUniformMatrix4fv(l, 1, GL_FALSE, v.data());
+                    break;
+                case UniformKind::Float:
+                    if (n == 1) glUniform1fv(l, 1, v.data());
+                    if (n == 2) glUniform2fv(l, 1, v.data());
+                    if (n == 3) glUniform3fv(l, 1, v.data());
+                    if (n == 4) glUniform4fv(l, 1, v.data());
+                    break;
+                case UniformKind::Int: {  // int, bool, ivecN, bvecN
+                    std::vector<GLint> iv(v.begin(), v.end());
+                    if (n == 1) glUniform1iv(l, 1, iv.data());
+                    if (n == 2) glUniform2iv(l, 1, iv.data());
+                    if (n == 3) glUniform3iv(l, 1, iv.data());
+                    if (n == 4) glUniform4iv(l, 1, iv.data());
+                    break;
+                }
+                case UniformKind::Uint: {  // uint, uvecN (the iv forms are INVALID_OPERATION for them)
+                    std::vector<GLuint> uv(v.begin(), v.end());
+                    if (n == 1) glUniform1uiv(l, 1, uv.data());
+                    if (n == 2) glUniform2uiv(l, 1, uv.data());
+                    if (n == 3) glUniform3uiv(l, 1, uv.data());
+                    if (n == 4) glUniform4uiv(l, 1, uv.data());
+                    break;
+                }
+                case UniformKind::None:
+                    break;
             }
         }
     }
@@ -161,7 +173,7 @@ GLuint Compile(const char *code, GLint type, const std::string &origin) {
     glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
     std::string log(size_t(length > 0 ? length : 1), '\0');
     glGetShaderInfoLog(shader, length, nullptr, log.data());
-    glDeleteShader(shader);
+    DeleteShader(shader);
     Report(std::string("cannot compile ") + StageName(type) + origin + ":\n" +
            AnnotateLog(log.c_str(), code));
     return 0;
@@ -239,7 +251,7 @@ GLuint LinkProgramViaCode(const char **vCode, const char **tcsCode, const char *
     GLuint program =
         ok ? LinkProgram(stages[0].id, stages[1].id, stages[2].id, stages[3].id, stages[4].id) : 0;
     for (Stage &s : stages)
-        if (s.id) glDeleteShader(s.id);
+        if (s.id) DeleteShader(s.id);
     return program;
 }
 
@@ -251,9 +263,14 @@ GLuint LinkProgramViaFile(const char *vertexFile, const char *pixelFile) {
     GLuint vs = CompileShaderViaFile(vertexFile, GL_VERTEX_SHADER);
     GLuint ps = CompileShaderViaFile(pixelFile, GL_FRAGMENT_SHADER);
     GLuint program = vs && ps ? LinkProgram(vs, ps) : 0;
-    if (vs) glDeleteShader(vs);
-    if (ps) glDeleteShader(ps);
+    if (vs) DeleteShader(vs);
+    if (ps) DeleteShader(ps);
     return program;
+}
+
+void DeleteShader(GLuint shader) {
+    ESDefaults().erase(shader);
+    if (shader) glDeleteShader(shader);
 }
 
 void DeleteProgram(GLuint program) {

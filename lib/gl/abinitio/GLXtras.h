@@ -27,6 +27,9 @@ GLuint LinkProgramViaCode(const char **vertexCode, const char **tessControlCode,
 GLuint LinkProgramViaFile(const char *vertexFile, const char *pixelFile);
 // Deletes a program and forgets its cached locations.
 void DeleteProgram(GLuint program);
+// Deletes a shader and forgets the uniforms' initial values kept for it (ES), so that a shader
+// given its id later does not inherit them.
+void DeleteShader(GLuint shader);
 
 // Where compile and link errors go (default: stderr). The last message is also kept.
 void SetShaderErrorHandler(void (*handler)(const std::string &message));

@@ -54,8 +54,8 @@ GLuint ReloadableProgram::BuildFromFile() {
     }
     GLuint ps = CompileShaderViaFile(path.c_str(), GL_FRAGMENT_SHADER);
     GLuint program = ps ? LinkProgram(vs, ps) : 0;
-    glDeleteShader(vs);
-    if (ps) glDeleteShader(ps);
+    DeleteShader(vs);
+    if (ps) DeleteShader(ps);
     if (!program) status = Summary(name, LastShaderError(), "kept the last good shader");
     return program;
 }
