@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
 
 #include "abinitio/ContextResources.h"
 
@@ -101,18 +102,31 @@ void Magnifier::Display(int2 displayLoc, int width, int height, bool showSrcWind
     glDisable(GL_SCISSOR_TEST);
     int2 n = SourceSize(), c = SourceCorner();
     // OpenGL ES blits from a multisampled framebuffer only to the same rectangle: there the whole
-    // framebuffer is resolved first, and the window's part is copied from that.
+    // framebuffer is resolved first, and the window's part is copied from that. GL_SAMPLES is the draw
+    // framebuffer's, so the read one is bound as the draw one to ask (ES 3.0 has no
+    // glGetFramebufferParameteriv).
+    bool ready = Ready(n);
     GLint samples = 0;
-    if (ContextIsES()) glGetIntegerv(GL_SAMPLES, &samples);
-    if (samples > 0 && Ready(n)) {
-        RenderTarget &resolved = CurrentResources().Get<ResolvedForES>().target;
-        if (resolved.Width() != width || resolved.Height() != height)
-            resolved.Create(width, height, 0, nullptr, false);
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved.DrawFramebuffer());
-        glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved.DrawFramebuffer());
+    if (ready && ContextIsES()) {
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(readFbo));
+        glGetIntegerv(GL_SAMPLES, &samples);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(drawFbo));
     }
-    if (Ready(n)) {
+    if (samples > 0) {
+        RenderTarget &resolved = CurrentResources().Get<ResolvedForES>().target;
+        std::string error;
+        if ((resolved.Width() != width || resolved.Height() != height) &&
+            !resolved.Create(width, height, 0, &error, false)) {
+            std::fprintf(stderr, "Magnifier: cannot resolve the multisampled framebuffer: %s\n",
+                         error.c_str());
+            ready = false;  // a blit from it to another rectangle would fail: no magnifier this frame
+        } else {
+            glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved.DrawFramebuffer());
+            glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+            glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved.DrawFramebuffer());
+        }
+    }
+    if (ready) {
         // Grey first, then the part of the window that lies inside the framebuffer.
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, window.DrawFramebuffer());
         const GLfloat grey[4] = {.15f, .15f, .15f, 1};
