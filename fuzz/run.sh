@@ -7,16 +7,14 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 BUILD="${ABINITIO_FUZZ_BUILD_DIR:-$ROOT/build-fuzz}"
-# ccache keyed on paths relative to the checkout, so a clone in another folder reuses its objects
-export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}" CCACHE_NOHASHDIR=1
+source "$ROOT/scripts/ccache.sh"
+use_ccache "$ROOT"
 EACH="${1:-60}"
 shift || true
 NAMES=("$@")
 ((${#NAMES[@]})) || NAMES=(obj stl scene bpt image events)
 
 command -v clang++ >/dev/null || { echo "fuzz/run.sh: needs clang++ (apt install clang)" >&2; exit 1; }
-launcher=()
-command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DABINITIO_FUZZ=ON -DABINITIO_TESTS=OFF -DABINITIO_BENCH=OFF "${launcher[@]}" >/dev/null
 cmake --build "$BUILD" --target fuzzers >&2

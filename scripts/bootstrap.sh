@@ -20,12 +20,8 @@ PACKAGES=(
 
 install_missing "${PACKAGES[@]}"
 
-# ccache, when installed, keyed on paths relative to the checkout so that another clone reuses objects
-launcher=()
-if command -v ccache >/dev/null; then
-  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}" CCACHE_NOHASHDIR=1
-  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-fi
+source "$ROOT/scripts/ccache.sh"
+use_ccache "$ROOT"
 if [ ! -f "$BUILD/CMakeCache.txt" ]; then
   cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launcher[@]}" >&2
 fi

@@ -17,14 +17,12 @@ for part in $PARTS; do
 done
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 BUILD="${ABINITIO_SANITIZE_BUILD_DIR:-$ROOT/build-sanitize}"
-# ccache keyed on paths relative to the checkout, so a clone in another folder reuses its objects
-export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}" CCACHE_NOHASHDIR=1
+source "$ROOT/scripts/ccache.sh"
+use_ccache "$ROOT"
 GL_SUBSET='^gl\.(Tool|TextureTest|MeshTest|EventDelivery|GLXtras|GLObjects|ShaderErrors|ShaderFile|Registry|Runner)\.'
 GL_SUBSET+='|^gl\.Probe\.(ThreeMeshesInThreeColoursSideBySide|DraggingAMeshMovesOnlyThatMesh|PickingUsesTheTrianglesNotABoundingShape|DeleteRemovesThePickedMeshOnly|OpenAddsAMeshAndTCyclesTheTexture|SaveThenLoadRestoresThePicture|BadScenesAreReportedByFileAndLineAndChangeNothing|AFailedSaveSaysSoAndKeepsTheOldFile)$|mesh_scene'  # the mesh-scene demo's probes: scene files
 FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 
-launcher=()
-command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="${CXX:-g++}" \
   -DCMAKE_CXX_FLAGS="$FLAGS" -DCMAKE_EXE_LINKER_FLAGS="$FLAGS" -DABINITIO_BENCH=OFF "${launcher[@]}" >/dev/null
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
