@@ -14,6 +14,7 @@
 #include <future>
 #include <thread>
 
+#include "TempDir.h"
 #include "abinitio/BezierPatch.h"
 #include "abinitio/Events.h"
 #include "abinitio/FileCheck.h"
@@ -26,27 +27,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A fresh folder holding one FIFO (named pipe), removed at the end.
-struct BadPaths {
-    fs::path dir, fifo;
-    BadPaths() {
-        dir = fs::temp_directory_path() / ("abinitio_bad_files_" + std::to_string(getpid()) + "_" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-        fifo = dir / "pipe";
-        EXPECT_EQ(mkfifo(fifo.c_str(), 0600), 0);
-    }
-    ~BadPaths() {
-        std::error_code ec;
-        fs::remove_all(dir, ec);
-    }
-    // Writes bytes to name inside the folder and returns its full path.
-    std::string Write(const std::string &name, const std::string &bytes) const {
-        std::string path = (dir / name).string();
-        std::ofstream(path, std::ios::binary) << bytes;
-        return path;
-    }
+// A fresh folder (TempDir) holding one FIFO (named pipe), removed at the end.
+struct BadPaths : test::TempDir {
+    fs::path fifo = path / "pipe";
+    BadPaths() { EXPECT_EQ(mkfifo(fifo.c_str(), 0600), 0); }
 };
 
 // Runs read (which returns the reader's result and sets its message) with a deadline. A reader that
@@ -125,7 +109,7 @@ TEST(BadFiles, FolderIsRefusedAsAFolder) {
     BadPaths paths;
     for (const Reader &r : Readers()) {
         std::string error;
-        std::string path = paths.dir.string();
+        std::string path = paths.path.string();
         EXPECT_FALSE(ReadWithin(
             std::string(r.name) + " from a folder", [&](std::string &e) { return r.read(path, e); }, error))
             << r.name;
