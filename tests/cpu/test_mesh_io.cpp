@@ -79,6 +79,17 @@ bool NamesFileAndLine(const std::string &error, const std::string &file, int lin
 // ---------------------------------------------------------------- OBJ
 
 // std::from_chars parsing must agree with strtof bit for bit on many random values and notations.
+// The extension the readers and the viewer go by: lower case, with its dot, of the name only.
+TEST(MeshIO, FileExtensionIsTheNamesOwnInLowerCase) {
+    EXPECT_EQ(FileExtension("model.stl"), ".stl");
+    EXPECT_EQ(FileExtension("dir/Model.STL"), ".stl");
+    EXPECT_EQ(FileExtension("a.b/teapot.Obj"), ".obj");
+    EXPECT_EQ(FileExtension("a.stl/teapot"), "");
+    EXPECT_EQ(FileExtension("C:\\x.y\\mesh"), "");
+    EXPECT_EQ(FileExtension("noextension"), "");
+    EXPECT_EQ(FileExtension(""), "");
+}
+
 TEST(MeshIO, FloatParsingMatchesStrtof) {
     TempDir dir;
     std::mt19937 rng(15);

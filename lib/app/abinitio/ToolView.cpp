@@ -6,7 +6,6 @@
 // rather than copied, the label's V-E+F waits until after the first frame (window)
 // or a key (E), and multisampling is off by default.
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -79,11 +78,7 @@ std::string BaseName(const std::string &path) {
 }
 
 // True for a file name ending in .stl, in any case.
-bool IsStl(const std::string &path) {
-    std::string tail = path.size() >= 4 ? path.substr(path.size() - 4) : "";
-    std::transform(tail.begin(), tail.end(), tail.begin(), [](unsigned char c) { return std::tolower(c); });
-    return tail == ".stl";
-}
+bool IsStl(const std::string &path) { return FileExtension(path) == ".stl"; }
 
 // Reads the mesh file as the viewer shows it: an STL as its points alone (a triangle soup).
 bool ReadForView(const std::string &file, MeshData &data, std::string *error) {

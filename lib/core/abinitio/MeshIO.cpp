@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <bit>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -318,6 +319,16 @@ bool ReadStlWith(const std::string &filename, std::string *error, Clear clear, F
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------- public: file names
+
+std::string FileExtension(const std::string &name) {
+    size_t dot = name.find_last_of('.'), slash = name.find_last_of("/\\");
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+    std::string e = name.substr(dot);
+    for (char &c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return e;
+}
 
 // ---------------------------------------------------------------- public: STL
 

@@ -14,6 +14,10 @@
 
 namespace abinitio {
 
+// The lower-case extension of a file name, with its dot (".stl" of "dir/Model.STL"); "" if it has
+// none. The mesh readers and the viewer tell an .obj from an .stl by it.
+std::string FileExtension(const std::string &name);
+
 // ---------------------------------------------------------------- STL (sec 15.1)
 
 // Reads an ASCII or binary STL file as the book draws it with glDrawArrays: every three points are one

@@ -2,7 +2,6 @@
 #include "abinitio/Mesh.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cstdio>
 #include <string>
 #include <utility>
@@ -145,15 +144,6 @@ void DrawCulled(const VertexArray &vao, bool cullBackFaces, DrawCall draw) {
         glDisable(GL_CULL_FACE);
 }
 
-// Lower-case extension of a file name, with the dot ("" if none).
-std::string Extension(const std::string &name) {
-    size_t dot = name.find_last_of('.'), slash = name.find_last_of("/\\");
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-    std::string e = name.substr(dot);
-    for (char &c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return e;
-}
-
 void Report(const std::string &message, std::string *error) {
     if (error)
         *error = message;
@@ -215,7 +205,7 @@ void Mesh::Unlink() noexcept {
 
 bool ReadMeshFile(const std::string &filename, MeshData &data, const MeshReadOptions &options,
                   std::string *error) {
-    std::string why, ext = Extension(filename);
+    std::string why, ext = FileExtension(filename);
     MeshData m;
     if (ext == ".obj") {
         if (!ReadAsciiObj(filename, m, &why)) return Report(why, error), false;
@@ -253,7 +243,7 @@ bool Mesh::Read(const std::string &filename, std::string *error, bool standardiz
     if (!ReadMeshFile(filename, data, {.standardize = standardize}, error)) return false;
     if (!Set(std::move(data))) return Report(filename + ": bad triangle index", error), false;
     // an STL model's facets are its shape (sec 15.1)
-    if (Extension(filename) == ".stl") style.faceted = true;
+    if (FileExtension(filename) == ".stl") style.faceted = true;
     file = filename;
     return true;
 }
