@@ -353,19 +353,30 @@ TEST(ToolNew, NeverWritesIntoAFolderWithFiles) {
     EXPECT_FALSE(std::filesystem::exists(dir + "/CMakeLists.txt"));
 }
 
+// abinitio bench on the chessboard demo with args, stdout alone (so that --json is the JSON alone);
+// it must succeed.
+Result BenchChessboard(const std::string &args) {
+    Result r = Tool("bench chessboard " + args, "", false);
+    EXPECT_EQ(r.code, 0) << r.output;
+    return r;
+}
+
+// A result's times as bench prints them: a median above 0 and a p95 never below it.
+void ExpectTimes(const std::string &median, const std::string &p95, const std::string &where) {
+    EXPECT_GT(std::stod(median), 0) << where;
+    EXPECT_GE(std::stod(p95), std::stod(median)) << where;
+}
+
 // bench: a header, then one line per variant: name, median and p95 milliseconds, fps, renderer;
-// progress on stderr; 1 / median is the fps and the p95 is never below the median.
+// progress on stderr; 1 / median is the fps.
 TEST(Tool, BenchPrintsOneTimedLinePerVariant) {
-    Result r = Tool("bench chessboard --size 32x32 --frames 4", "", false);
-    ASSERT_EQ(r.code, 0) << r.output;
+    Result r = BenchChessboard("--size 32x32 --frames 4");
     EXPECT_NE(r.output.find("median ms"), std::string::npos) << r.output;
     std::regex row(R"(\n(chessboard(:\w+)?) +([0-9.]+) +([0-9.]+) +([0-9.]+)  (\S.*))");
     int rows = 0;
     for (std::sregex_iterator m(r.output.begin(), r.output.end(), row), end; m != end; ++m, ++rows) {
-        double median = std::stod((*m)[3]), p95 = std::stod((*m)[4]), fps = std::stod((*m)[5]);
-        EXPECT_GT(median, 0) << (*m)[0];
-        EXPECT_GE(p95, median) << (*m)[0];
-        EXPECT_NEAR(1000 / fps, median, 0.001) << (*m)[0];  // the median is printed to 3 decimals
+        ExpectTimes((*m)[3], (*m)[4], (*m)[0]);
+        EXPECT_NEAR(1000 / std::stod((*m)[5]), std::stod((*m)[3]), 0.001) << (*m)[0];  // median to 3 decimals
         EXPECT_FALSE((*m)[6].str().empty());
     }
     EXPECT_EQ(rows, 1 + int(FindDemo("chessboard")->variants.size())) << r.output;
@@ -376,16 +387,14 @@ TEST(Tool, BenchPrintsOneTimedLinePerVariant) {
 
 // bench --json: one object for scripts, with the size, frame count and a result per variant asked for.
 TEST(Tool, BenchJsonHasTheTimesOfTheVariantAskedFor) {
-    Result r = Tool("bench chessboard --variant checker --size 48x32 --frames 3 --json", "", false);
-    ASSERT_EQ(r.code, 0) << r.output;
+    Result r = BenchChessboard("--variant checker --size 48x32 --frames 3 --json");
     ASSERT_FALSE(r.output.empty());
     EXPECT_EQ(r.output.front(), '{') << "stdout must be the JSON alone: " << r.output;
     std::regex object(
         R"(^\{"width": 48, "height": 32, "frames": 3, "warmup": \d+, "results": \[\n  \{"id": "chessboard", "variant": "checker", "median_ms": ([0-9.]+), "p95_ms": ([0-9.]+), "fps": ([0-9.]+), "renderer": "[^"]+"\}\n\]\}\n$)");
     std::smatch m;
     ASSERT_TRUE(std::regex_match(r.output, m, object)) << r.output;
-    EXPECT_GT(std::stod(m[1]), 0);
-    EXPECT_GE(std::stod(m[2]), std::stod(m[1]));
+    ExpectTimes(m[1], m[2], r.output);
 }
 
 }  // namespace
