@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "abinitio/FileCheck.h"
+#include "abinitio/Texture.h"
 
 namespace abinitio {
 
@@ -121,7 +122,7 @@ bool RenderTarget::Create(int w, int h, int requestedSamples, std::string *error
     // The picture itself: a texture, so demos can sample it and Read can read it.
     color.Create();
     glBindTexture(GL_TEXTURE_2D, color);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    UploadTexels(GL_RGBA8, w, h, GL_RGBA, nullptr);  // storage only: not from a caller's unpack buffer
     GLint given = w;  // WebGL2 cannot say: its GL_OUT_OF_MEMORY alone tells there
     glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &given);
     if (OutOfMemory() || given != w) {
@@ -187,10 +188,15 @@ Image RenderTarget::Read() const {
     Resolve();
     Image image(width, height);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
-    GLint alignment = 4;
+    // the Image's rows are packed, and a pixel pack buffer the caller left bound would take the
+    // pixels instead of the Image: alignment 1 and none bound while reading, both put back after
+    GLint alignment = 4, packBuffer = 0;
     glGetIntegerv(GL_PACK_ALIGNMENT, &alignment);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);  // the Image's rows are packed
+    glGetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &packBuffer);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    if (packBuffer) glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+    if (packBuffer) glBindBuffer(GL_PIXEL_PACK_BUFFER, GLuint(packBuffer));
     glPixelStorei(GL_PACK_ALIGNMENT, alignment);
     return image;
 }
