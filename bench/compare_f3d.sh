@@ -2,12 +2,14 @@
 # compare_f3d.sh: the whole `abinitio view FILE --out x.png --size 512x512` command beside f3d's
 # `f3d --output x.png --resolution 512,512 FILE` (Debian f3d, installed with apt when missing), on a
 # 1 M-triangle binary STL and a ~200 MB OBJ made by gen_view_meshes into a temporary folder.
-# Each command runs N times as a fresh process, the two alternating so that load on a shared machine
-# falls on both alike; prints the medians and the ratio beside the goal (abinitio <= 0.5x f3d).
+# Each of four commands (abinitio; abinitio without its huge-page malloc restart; f3d; f3d given huge
+# pages too) runs N times as a fresh process, in turn, so that load on a shared machine falls on all
+# alike; prints the medians and the ratios, the first beside the goal (abinitio <= 0.5x f3d).
 # f3d needs an X display: it runs on one Xvfb started here for all runs, so Xvfb's own start-up
 # (which `xvfb-run -a f3d ...` would add to every run) is not counted against f3d.
 # usage: bench/compare_f3d.sh [N=5] [BUILD_DIR=build] [MESHES="torus.stl torus.obj"]
 set -euo pipefail
+unset GLIBC_TUNABLES  # every command below starts from glibc's defaults and says what it changes
 runs=${1:-5}
 build=${2:-build}
 meshes=${3:-torus.stl torus.obj}
@@ -67,7 +69,7 @@ ratios() {
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs); $(date -u +%F)"
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
-echo "runs: $runs of each, alternating; medians in seconds, by the clock and in CPU time (user + system);"
+echo "runs: $runs of each, in turn; medians in seconds, by the clock and in CPU time (user + system);"
 echo "ratios: the median of the runs' ratios (abinitio / the f3d run beside it), and their range"
 # Each round runs four commands: abinitio as shipped (it restarts itself with huge pages for malloc,
 # lib/app/abinitio/HugePages.h), abinitio without that restart, f3d, and f3d given the same huge pages,

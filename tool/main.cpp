@@ -5,6 +5,6 @@
 #include "abinitio/HugePages.h"
 
 int main(int argc, char **argv) {
-    abinitio::RestartWithHugePageMalloc(argv);  // once, before anything is allocated (HugePages.h)
+    abinitio::RestartWithHugePageMalloc(argv);  // first, while restarting repeats nothing (HugePages.h)
     return abinitio::Main(argc, argv);
 }

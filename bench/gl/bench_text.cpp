@@ -4,11 +4,10 @@
 // its quad and a glDrawArrays), frame for frame in turn on the same headless context, so both see the
 // same machine load; each frame ends with glFinish. Counters: both medians of wall-clock time and of
 // process CPU time (llvmpipe's rasterizer threads included), ours_x and ours_cpu_x (how many times
-// faster ours is: the median of the pairs' ratios) and the goal (at least 10). floor_ms is the least
-// that antialiased text drawn as a quad per string can cost here: the same lines' boxes blended with a
-// constant colour and opacity (no texture), one draw each, since every pixel of such a box is read and
-// blended whatever its coverage; floor_x is the book's time over it, the most that such text could be
-// faster than the book's way on this machine.
+// faster ours is: the median of the pairs' ratios) and the goal (at least 10). floor_ms: the same lines'
+// boxes (each line's advance, ascender to descender) merely blended with a constant colour and opacity,
+// no texture, one draw a line, timed after each pair; floor_x: the book's time over it, what text
+// drawn as a quad per string would gain if its pixels cost no more than a blended flat colour.
 // The first argument is the number of strings per frame: 40 (a RenderText per line) or 1 (one string
 // with '\n' between the lines, so one draw call for the frame). The second is 1 when the text changes
 // every frame (a frame number starts each line), so that every string ours draws is new: each frame
@@ -22,6 +21,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <string>
 #include <vector>
@@ -38,14 +38,16 @@ namespace {
 
 constexpr int kLines = 40, kColumns = 90, kSize = 14, kTarget = 800;
 
-// Keeps freed memory in the process, so neither side's times depend on when glibc gives memory back:
-// the book's way has llvmpipe flush a scene for every glyph (each glBufferSubData of a buffer a queued
-// draw reads), and with glibc's default thresholds that cost 1.3 M page faults a run and moved its frame
-// from 12 to 48 ms between runs. Set before the first context is made; it makes the book's way faster.
+// Keeps freed memory in the process (for both sides and llvmpipe's threads alike), so that no time
+// depends on when glibc gives memory back: the book's way has llvmpipe flush a scene for every glyph
+// (each glBufferSubData of a buffer a queued draw reads), and with glibc's default thresholds that cost
+// 1.3 M page faults a run and moved its frame from 12 to 48 ms between runs. Set before main, so before
+// the context; it made the book's way faster and steadier and the ratio smaller.
 const bool steadyMalloc = [] {
-    mallopt(M_TRIM_THRESHOLD, 1 << 30);
-    mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest
-    return true;
+    bool ok = mallopt(M_TRIM_THRESHOLD, 1 << 30) == 1 &&
+              mallopt(M_MMAP_THRESHOLD, 32 << 20) == 1;  // glibc's largest
+    if (!ok) std::fprintf(stderr, "bench_text: mallopt refused; times may move with glibc's trimming\n");
+    return ok;
 }();
 
 // The book's text shaders (sec. 17.2): a quad's point and uv per vertex, the glyph's texture as opacity.
@@ -271,7 +273,8 @@ void TextFrame(benchmark::State &state) {
             for (int l = 0; l < kLines; l++)
                 RenderText(10, Baseline(l), black, kSize, "%s", lines[size_t(l)].c_str());
     };
-    for (int warmUp = 0; warmUp < 3; warmUp++) TimeFrame(bookFrame), TimeFrame(ourFrame);
+    for (int warmUp = 0; warmUp < 3; warmUp++)
+        TimeFrame(bookFrame), TimeFrame(ourFrame), TimeFrame(floorFrame);
     std::vector<double> bookWall, ourWall, wallRatios, bookCpu, ourCpu, cpuRatios, floorWall, floorRatios;
     bool bookFirst = true;  // the order alternates, so neither side always follows the other
     for (auto _ : state) {

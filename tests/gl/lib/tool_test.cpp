@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 
 #include "Harness.h"
+#include "abinitio/HugePages.h"
 
 namespace abinitio::test {
 namespace {
@@ -271,30 +273,39 @@ TEST(Tool, InfoNamesTheRenderer) {
 // The tool starts itself again once with huge pages for malloc where they help (HugePages.h), with its
 // arguments intact, and not when GLIBC_TUNABLES already says what to do about them.
 TEST(Tool, RestartsWithHugePageMallocWhereItHelps) {
-    std::ifstream thp("/sys/kernel/mm/transparent_hugepage/enabled");
-    std::string mode((std::istreambuf_iterator<char>(thp)), std::istreambuf_iterator<char>());
-    bool helps = !kAddressSanitizer && mode.find("[madvise]") != std::string::npos;
-    Result r = Tool("info");
+    // whether this machine and build would restart, asked as the tool will be: without GLIBC_TUNABLES
+    std::string why;
+    {
+        const char *set = std::getenv("GLIBC_TUNABLES");
+        std::string saved = set ? set : "";
+        unsetenv("GLIBC_TUNABLES");
+        why = HugePageMallocWhyNot();
+        if (set) setenv("GLIBC_TUNABLES", saved.c_str(), 1);
+    }
+    std::string clean = "env -u GLIBC_TUNABLES -u ABINITIO_HUGEPAGE_RESTART ";
+    Result r = Tool("info", clean);
     ASSERT_EQ(r.code, 0) << r.output;
-    EXPECT_NE(r.output.find(helps ? "huge-page malloc: on (GLIBC_TUNABLES=glibc.malloc.hugetlb=1)"
-                                  : "huge-page malloc: off ("),
+    EXPECT_NE(r.output.find(why.empty() ? "huge-page malloc: on (GLIBC_TUNABLES=glibc.malloc.hugetlb=1)"
+                                        : "huge-page malloc: off (" + why + ")"),
               std::string::npos)
         << r.output;
     // the caller's tunables are kept, and an explicit choice is left alone
-    r = Tool("info", "GLIBC_TUNABLES=glibc.malloc.check=0 ");
-    if (helps) {
-        EXPECT_NE(r.output.find("glibc.malloc.check=0:glibc.malloc.hugetlb=1"), std::string::npos)
+    r = Tool("info", clean + "GLIBC_TUNABLES=glibc.malloc.check=0 ");
+    ASSERT_EQ(r.code, 0) << r.output;
+    if (why.empty()) {
+        EXPECT_NE(r.output.find("on (GLIBC_TUNABLES=glibc.malloc.check=0:glibc.malloc.hugetlb=1)"),
+                  std::string::npos)
             << r.output;
     }
-    r = Tool("info", "GLIBC_TUNABLES=glibc.malloc.hugetlb=0 ");
-    EXPECT_NE(r.output.find("huge-page malloc: off (GLIBC_TUNABLES=glibc.malloc.hugetlb=0)"),
-              std::string::npos)
-        << r.output;
+    r = Tool("info", clean + "GLIBC_TUNABLES=glibc.malloc.hugetlb=0 ");
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("huge-page malloc: off ("), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("huge-page malloc: on"), std::string::npos) << r.output;
     // arguments with spaces survive the restart
     std::string dir = OutputDir() + "/a folder with spaces";
     std::filesystem::create_directories(dir);
     std::filesystem::remove(dir + "/the triangle.png");
-    r = Tool("render triangle --size 16x16 --out '" + dir + "/the triangle.png'");
+    r = Tool("render triangle --size 16x16 --out '" + dir + "/the triangle.png'", clean);
     EXPECT_EQ(r.code, 0) << r.output;
     EXPECT_TRUE(std::filesystem::exists(dir + "/the triangle.png")) << r.output;
 }
