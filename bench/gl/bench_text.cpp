@@ -4,10 +4,11 @@
 // its quad and a glDrawArrays), frame for frame in turn on the same headless context, so both see the
 // same machine load; each frame ends with glFinish. Counters: both medians of wall-clock time and of
 // process CPU time (llvmpipe's rasterizer threads included), ours_x and ours_cpu_x (how many times
-// faster ours is: the median of the pairs' ratios) and the goal (at least 10). floor_ms: the same lines'
-// boxes (each line's advance, ascender to descender) merely blended with a constant colour and opacity,
-// no texture, one draw a line, timed after each pair; floor_x: the book's time over it, what text
-// drawn as a quad per string would gain if its pixels cost no more than a blended flat colour.
+// faster ours is: the median of the pairs' ratios), the goal (at least 10), the draw calls a frame of
+// each (ours_draws, book_draws), and floor_ms: the same lines' boxes (each line's advance, ascender to
+// descender) merely blended with a constant colour and opacity, no texture, one draw a line, timed after
+// each pair; floor_x: the book's time over it, what text drawn as a quad per string would gain if its
+// pixels cost no more than a blended flat colour.
 // The first argument is the number of strings per frame: 40 (a RenderText per line) or 1 (one string
 // with '\n' between the lines, so one draw call for the frame). The second is 1 when the text changes
 // every frame (a frame number starts each line), so that every string ours draws is new: each frame
@@ -277,6 +278,7 @@ void TextFrame(benchmark::State &state) {
         TimeFrame(bookFrame), TimeFrame(ourFrame), TimeFrame(floorFrame);
     std::vector<double> bookWall, ourWall, wallRatios, bookCpu, ourCpu, cpuRatios, floorWall, floorRatios;
     bool bookFirst = true;  // the order alternates, so neither side always follows the other
+    int drawsBefore = GetTextStats().drawCalls, frames = 0;
     for (auto _ : state) {
         Times b, o;
         if (bookFirst)
@@ -289,7 +291,11 @@ void TextFrame(benchmark::State &state) {
         bookWall.push_back(b.wall), ourWall.push_back(o.wall), wallRatios.push_back(b.wall / o.wall);
         bookCpu.push_back(b.cpu), ourCpu.push_back(o.cpu), cpuRatios.push_back(b.cpu / o.cpu);
         state.SetIterationTime(o.wall);
+        frames++;
     }
+    // the goal's condition: one draw call a string (or a frame), which the book's way has per glyph
+    state.counters["ours_draws"] = double(GetTextStats().drawCalls - drawsBefore) / std::max(frames, 1);
+    state.counters["book_draws"] = kLines * kColumns;
     book.Release();
     glDeleteProgram(floorProgram);
     glDeleteBuffers(1, &floorVbo);
