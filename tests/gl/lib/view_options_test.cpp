@@ -38,7 +38,9 @@ Image View(const std::string &mesh, const std::string &options) {
     Result r = Tool("view " + mesh + " " + options + " --out " + out);
     Image image;
     EXPECT_EQ(r.code, 0) << r.output;
-    if (r.code == 0) EXPECT_TRUE(ReadImage(out, image, &error)) << error;
+    if (r.code == 0) {
+        EXPECT_TRUE(ReadImage(out, image, &error)) << error;
+    }
     return image;
 }
 
