@@ -203,12 +203,36 @@ void Mesh::Unlink() noexcept {
     children.clear();
 }
 
+namespace {
+
+// ReadAsciiObj with normals and uvs; where only those are broken (faces citing normals or uvs the file
+// lacks, as tinyobjloader's catmark_torus_creases0.obj cites 128 normals and has none), the file is read
+// again without them, with a warning that names the problem: the shape is intact and the normals are
+// computed from the faces, as for a file that has none. Other errors fail as ReadAsciiObj's do.
+bool ReadObjForDisplay(const std::string &filename, MeshData &m, std::string &error) {
+    if (ReadAsciiObj(filename, m, &error)) return true;
+    std::string first = error, ignored;
+    const char *without[] = {"normals", "normals and texture coordinates"};
+    for (int attempt = 0; attempt < 2; attempt++) {
+        m = MeshData();
+        std::vector<vec2> *uvs = attempt == 0 ? &m.uvs : nullptr;
+        if (!ReadAsciiObj(filename, m.points, m.triangles, nullptr, uvs, &ignored)) continue;
+        std::fprintf(stderr, "warning: %s; read without its %s (the normals computed from the faces)\n",
+                     first.c_str(), without[attempt]);
+        return true;
+    }
+    error = first;
+    return false;
+}
+
+}  // namespace
+
 bool ReadMeshFile(const std::string &filename, MeshData &data, const MeshReadOptions &options,
                   std::string *error) {
     std::string why, ext = FileExtension(filename);
     MeshData m;
     if (ext == ".obj") {
-        if (!ReadAsciiObj(filename, m, &why)) return Report(why, error), false;
+        if (!ReadObjForDisplay(filename, m, why)) return Report(why, error), false;
     } else if (ext == ".stl" && options.weldStl) {
         if (!ReadSTL(filename, m.points, m.triangles, &why)) return Report(why, error), false;
     } else if (ext == ".stl" && options.stlPointsOnly) {

@@ -33,7 +33,8 @@ struct MeshReadOptions {
 };
 
 // Reads an .obj or .stl file into plain arrays as Mesh::Read does (normals computed when the file has
-// none), without GL, so a caller can read before it has a context. False with *error naming the file.
+// none; an OBJ whose faces cite normals or uvs it lacks is read without them, with a warning on
+// stderr), without GL, so a caller can read before it has a context. False with *error naming the file.
 bool ReadMeshFile(const std::string &filename, MeshData &data, const MeshReadOptions &options = {},
                   std::string *error = nullptr);
 

@@ -1,6 +1,10 @@
 // ReadMeshFile: an STL read without welding keeps three points and the facet normal per facet (what
-// `abinitio view` draws), and welded shares the points of a closed model.
+// `abinitio view` draws), welded shares the points of a closed model, and an OBJ citing normals or uvs
+// it lacks is read without them, with a warning.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
 
 #include "../Harness.h"
 #include "abinitio/Mesh.h"
@@ -51,4 +55,38 @@ TEST(ReadMeshFile, StlUnweldedKeepsThreePointsAndTheNormalPerFacet) {
 }
 
 }  // namespace
+// An OBJ whose faces cite normals (or uvs) the file lacks is shown, with its normals computed and a
+// warning naming the file, line and problem; any other error still fails.
+TEST(ReadMeshFile, ObjCitingMissingNormalsOrUvsIsReadWithoutThem) {
+    auto write = [](const std::string &name, const std::string &text) {
+        std::string file = OutputDir() + "/" + name;
+        std::ofstream(file) << text;
+        return file;
+    };
+    std::string square = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n";
+    std::string noNormals = write("cites-normals.obj", square + "f 1/1/1 2/2/2 3/3/3 4/4/4\n");
+    std::string noUvs = write("cites-uvs.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1/5 2/6 3/7\n");
+    std::string badVertex = write("cites-vertices.obj", square + "f 1/1/1 2/2/2 9/3/3\n");
+    MeshData data;
+    std::string error;
+    testing::internal::CaptureStderr();
+    ASSERT_TRUE(ReadMeshFile(noNormals, data, {}, &error)) << error;
+    std::string said = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(data.triangles.size(), 2u);
+    EXPECT_EQ(data.normals.size(), data.points.size());
+    EXPECT_EQ(data.uvs.size(), data.points.size());  // the uvs it has are kept
+    for (const vec3 &n : data.normals) EXPECT_NEAR(std::fabs(n.z), 1, 1e-5f);
+    EXPECT_NE(said.find("warning: " + noNormals + ":9: normal index 4 out of range (the file has 0)"),
+              std::string::npos)
+        << said;
+    testing::internal::CaptureStderr();
+    ASSERT_TRUE(ReadMeshFile(noUvs, data, {}, &error)) << error;
+    said = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(data.triangles.size(), 1u);
+    EXPECT_TRUE(data.uvs.empty());
+    EXPECT_NE(said.find("without its normals and texture coordinates"), std::string::npos) << said;
+    EXPECT_FALSE(ReadMeshFile(badVertex, data, {}, &error));
+    EXPECT_NE(error.find("vertex index 9 out of range"), std::string::npos) << error;
+}
+
 }  // namespace abinitio::test
