@@ -4,7 +4,7 @@
 // Big meshes are made fast to show: an STL is read as its points alone and drawn with glDrawArrays
 // (no welding, no normals, no index buffer: drawn faceted, it looks the same), the arrays are moved
 // rather than copied, the label's V-E+F waits until after the first frame (window)
-// or a key (E), and multisampling is off by default.
+// or a key (E), and multisampling is off by default. An OBJ of points without faces is drawn as dots.
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
@@ -82,7 +82,7 @@ bool IsStl(const std::string &path) { return FileExtension(path) == ".stl"; }
 
 // Reads the mesh file as the viewer shows it: an STL as its points alone (a triangle soup).
 bool ReadForView(const std::string &file, MeshData &data, std::string *error) {
-    return ReadMeshFile(file, data, {.weldStl = false, .stlPointsOnly = true}, error);
+    return ReadMeshFile(file, data, {.weldStl = false, .stlPointsOnly = true, .pointCloud = true}, error);
 }
 
 // The triangles of what ReadForView read: a soup's are a third of its points.
@@ -101,6 +101,7 @@ public:
         if (settings.data.points.empty() && !ReadForView(settings.mesh, settings.data, &error))
             return Fail(error);
         stl = IsStl(settings.mesh);
+        if (!stl && settings.data.triangles.empty()) return InitCloud();
         big = TrianglesRead(settings.mesh, settings.data) > kBigMesh;
         {
             SlowStepNotice notice("buffering " + BaseName(settings.mesh));
@@ -124,7 +125,7 @@ public:
     }
     void Resize(int width, int height) override { camera.Resize(width, height); }
     void Display(double) override {
-        if (frames == 1 && settings.window && !euler) FindTopology();  // the first frame is on screen
+        if (frames == 1 && settings.window && !euler && cloud.empty()) FindTopology();  // first frame shown
         if (settings.samples > 0)
             glEnable(GL_MULTISAMPLE);
         else
@@ -132,7 +133,9 @@ public:
         glClearColor(.18f, .2f, .24f, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glEnable(GL_DEPTH_TEST);
-        if (frames++ == 0 && big) {
+        if (!cloud.empty()) {
+            DisplayCloud();
+        } else if (frames++ == 0 && big) {
             SlowStepNotice notice("drawing " + std::to_string(mesh.TriangleCount()) + " triangles");
             mesh.Display(camera);
             glFinish();  // the drawing happens here, not in the call
@@ -155,7 +158,7 @@ public:
     void Key(int key, int) override {
         if (key == 'F') mesh.style.faceted = !mesh.style.faceted;
         if (key == 'C') mesh.style.cullBackFaces = !mesh.style.cullBackFaces;
-        if (key == 'E' && !euler) FindTopology();
+        if (key == 'E' && !euler && cloud.empty()) FindTopology();
     }
 
 private:
@@ -166,8 +169,50 @@ private:
         weldedPoints = WeldPoints(mesh.points, remap);
         euler = EulerCharacteristic(weldedPoints, RemapTriangles(mesh.IndexedTriangles(), remap));
     }
+    // A file of points without faces (a scan's point cloud): the points, drawn as dots.
+    bool InitCloud() {
+        cloud = std::move(settings.data.points);
+        settings.data = MeshData();
+        static const char *vertex = R"(
+            #version 410 core
+            in vec3 point;
+            uniform mat4 view;
+            uniform float size;
+            void main() {
+                gl_Position = view * vec4(point, 1);
+                gl_PointSize = size;
+            }
+        )";
+        static const char *pixel = R"(
+            #version 410 core
+            out vec4 pColor;
+            void main() { pColor = vec4(.75, .78, .85, 1); }
+        )";
+        cloudProgram.Reset(LinkProgramViaCode(&vertex, &pixel));
+        if (!cloudProgram) return Fail("view: the point shader failed");
+        cloudVao.Create();
+        cloudVbo.Create(GL_ARRAY_BUFFER, cloud.data(), cloud.size() * sizeof(vec3));
+        VertexAttribPointer(cloudProgram, "point", 3, 0, (void *)0);
+        glBindVertexArray(0);
+        return true;
+    }
+    // The points, a few pixels each (fewer the more there are, so a dense scan stays readable).
+    void DisplayCloud() {
+        glUseProgram(cloudProgram);
+        SetUniform(cloudProgram, "view", camera.fullview);
+        size_t n = cloud.size();
+        SetUniform(cloudProgram, "size", n > 100000 ? 1.f : n > 10000 ? 2.f : 4.f);
+        glEnable(GL_PROGRAM_POINT_SIZE);
+        cloudVao.Bind();
+        glDrawArrays(GL_POINTS, 0, GLsizei(n));
+        glBindVertexArray(0);
+        glDisable(GL_PROGRAM_POINT_SIZE);
+        frames++;
+    }
     // "file: V vertices, T triangles, V-E+F = X": an OBJ's vertices as read, an STL's once welded.
     std::string Label() const {
+        if (!cloud.empty())
+            return BaseName(settings.mesh) + ": " + std::to_string(cloud.size()) + " points, no faces";
         std::string text = BaseName(settings.mesh) + ": ";
         if (!stl || euler)
             text += std::to_string(stl ? weldedPoints : int(mesh.points.size())) + " vertices, ";
@@ -175,6 +220,10 @@ private:
         return text + (euler ? "= " + std::to_string(*euler) : "(key E)");
     }
     Mesh mesh;
+    std::vector<vec3> cloud;  // a point cloud's points (then the mesh is empty)
+    VertexArray cloudVao;
+    Buffer cloudVbo;
+    Program cloudProgram;
     bool big = false, stl = false;
     int frames = 0, weldedPoints = 0;
     std::optional<int> euler;  // found before the first frame for a small mesh, later for a big one

@@ -251,11 +251,14 @@ bool ReadMeshFile(const std::string &filename, MeshData &data, const MeshReadOpt
     } else {
         return Report(filename + ": not a mesh file (expected .obj or .stl)", error), false;
     }
-    if (m.triangles.empty()) return Report(filename + ": no triangles", error), false;
+    bool cloud = options.pointCloud && ext == ".obj" && !m.points.empty();
+    if (m.triangles.empty() && !cloud) return Report(filename + ": no triangles", error), false;
     if (options.standardize) SetUnitSize(m.points);
+    if (m.triangles.empty()) m.normals.clear(), m.uvs.clear();  // a point cloud: its points alone
     // the reader splits a point wherever its uv differs (a texture seam): smooth across it, or the
     // seam shades as a crease and cracks open when displaced along the normals
-    if (m.normals.size() != m.points.size()) SetVertexNormalsByPosition(m.points, m.triangles, m.normals);
+    if (!m.triangles.empty() && m.normals.size() != m.points.size())
+        SetVertexNormalsByPosition(m.points, m.triangles, m.normals);
     data = std::move(m);
     if (error) error->clear();
     return true;

@@ -30,6 +30,8 @@ struct MeshReadOptions {
     // STL only, with weldStl off: the points alone, three a facet (triangle i is points 3i, 3i+1, 3i+2),
     // and neither normals nor triangles, for Mesh::SetTriangleSoup (drawn faceted, the same picture).
     bool stlPointsOnly = false;
+    // OBJ only: a file without faces (a point cloud) gives its points, instead of failing "no triangles".
+    bool pointCloud = false;
 };
 
 // Reads an .obj or .stl file into plain arrays as Mesh::Read does (normals computed when the file has

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "../Harness.h"
+#include "abinitio/Mesh.h"
 #include "abinitio/MeshIO.h"
 
 namespace abinitio::test {
@@ -132,4 +133,33 @@ TEST(ViewOptions, SmallMeshPictureIsUnchanged) {
 }
 
 }  // namespace
+// An OBJ of points alone (a scanner's point cloud) is shown as dots, in the points' colour, where the
+// mesh reader alone refuses it ("no triangles"); the dots lie on the ring the points make.
+TEST(ViewOptions, PointCloudIsDrawnAsDots) {
+    std::string file = OutputDir() + "/ring-cloud.obj";
+    {
+        std::FILE *f = std::fopen(file.c_str(), "w");
+        ASSERT_NE(f, nullptr);
+        for (int i = 0; i < 360; i++)
+            std::fprintf(f, "v %g %g 0\n", std::cos(i * M_PI / 180), std::sin(i * M_PI / 180));
+        std::fclose(f);
+    }
+    Image image = View(file, "--size 128x128");
+    ASSERT_FALSE(image.Empty());
+    int dots = 0, centre = 0;
+    for (int y = 0; y < image.height; y++)
+        for (int x = 0; x < image.width; x++) {
+            const uint8_t *p = image.At(x, y);
+            bool dot = std::abs(p[0] - 191) < 8 && std::abs(p[1] - 199) < 8 && std::abs(p[2] - 217) < 8;
+            dots += dot;
+            centre += dot && std::hypot(x - 64, y - 64) < 10;
+        }
+    EXPECT_GT(dots, 200);  // 360 points, 4 pixels wide, overlapping along the ring
+    EXPECT_EQ(centre, 0);  // nothing in the middle of the ring
+    MeshData data;
+    std::string error;
+    EXPECT_FALSE(ReadMeshFile(file, data, {}, &error));  // a mesh reader still asks for faces
+    EXPECT_NE(error.find("no triangles"), std::string::npos) << error;
+}
+
 }  // namespace abinitio::test
