@@ -118,4 +118,23 @@ std::string SharedDir() {
     return stat(dir.c_str(), &s) == 0 && S_ISDIR(s.st_mode) ? dir : "";
 }
 
+CallersPixelBuffer::CallersPixelBuffer(GLenum target) : target(target) {
+    glGenBuffers(1, &buffer);
+    glBindBuffer(target, buffer);
+    glBufferData(target, 16, nullptr, target == GL_PIXEL_PACK_BUFFER ? GL_STATIC_READ : GL_STATIC_DRAW);
+}
+
+CallersPixelBuffer::~CallersPixelBuffer() {
+    glBindBuffer(target, 0);
+    glDeleteBuffers(1, &buffer);
+}
+
+bool CallersPixelBuffer::StillBound() const {
+    GLint bound = 0;
+    glGetIntegerv(
+        target == GL_PIXEL_PACK_BUFFER ? GL_PIXEL_PACK_BUFFER_BINDING : GL_PIXEL_UNPACK_BUFFER_BINDING,
+        &bound);
+    return GLuint(bound) == buffer;
+}
+
 }  // namespace abinitio::test

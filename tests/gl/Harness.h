@@ -66,6 +66,22 @@ std::string OutputDir();
 // The shared folder beside the project (../shared), or "" if it is absent.
 std::string SharedDir();
 
+// A 16-byte buffer bound to target (GL_PIXEL_UNPACK_BUFFER or GL_PIXEL_PACK_BUFFER), as a caller might
+// leave one bound, too small for any upload or read-back; unbound and deleted with the object.
+class CallersPixelBuffer {
+public:
+    explicit CallersPixelBuffer(GLenum target);
+    ~CallersPixelBuffer();
+    CallersPixelBuffer(const CallersPixelBuffer &) = delete;
+    CallersPixelBuffer &operator=(const CallersPixelBuffer &) = delete;
+    // True while it is still the buffer bound to its target.
+    bool StillBound() const;
+
+private:
+    GLenum target;
+    GLuint buffer = 0;
+};
+
 }  // namespace abinitio::test
 
 // Skips the current test, with the reason, when the demo needs a profile this driver lacks.

@@ -31,6 +31,9 @@ namespace {
 // million triangles on llvmpipe, and V-E+F (welding the points first) about half a second.
 constexpr size_t kBigMesh = 200000;
 
+// The colour of the surface, or of a point cloud's dots.
+const vec3 kColor(.75f, .78f, .85f);
+
 // What the viewer shows; set before the viewer demo is created.
 struct ViewSettings {
     std::string mesh, texture;
@@ -118,7 +121,7 @@ public:
                          "abinitio view: warning: %s has no texture coordinates (uvs), so --texture %s is "
                          "not shown\n",
                          settings.mesh.c_str(), settings.texture.c_str());
-        mesh.style.color = vec3(.75f, .78f, .85f);
+        mesh.style.color = kColor;
         mesh.style.faceted = settings.faceted || stl;  // an STL model's facets are its shape (sec 15.1)
         if (!big) FindTopology();
         return true;
@@ -185,8 +188,9 @@ private:
         )";
         static const char *pixel = R"(
             #version 410 core
+            uniform vec3 color;
             out vec4 pColor;
-            void main() { pColor = vec4(.75, .78, .85, 1); }
+            void main() { pColor = vec4(color, 1); }
         )";
         cloudProgram.Reset(LinkProgramViaCode(&vertex, &pixel));
         if (!cloudProgram) return Fail("view: the point shader failed");
@@ -194,17 +198,19 @@ private:
         cloudVbo.Create(GL_ARRAY_BUFFER, cloud.data(), cloud.size() * sizeof(vec3));
         VertexAttribPointer(cloudProgram, "point", 3, 0, (void *)0);
         glBindVertexArray(0);
+        // a few pixels a dot, fewer the more there are, so that a dense scan stays readable
+        size_t n = cloud.size();
+        SetUniform(cloudProgram, "size", n > 100000 ? 1.f : n > 10000 ? 2.f : 4.f);
+        SetUniform(cloudProgram, "color", kColor);
         return true;
     }
-    // The points, a few pixels each (fewer the more there are, so a dense scan stays readable).
+    // The points as dots, through the camera.
     void DisplayCloud() {
         glUseProgram(cloudProgram);
         SetUniform(cloudProgram, "view", camera.fullview);
-        size_t n = cloud.size();
-        SetUniform(cloudProgram, "size", n > 100000 ? 1.f : n > 10000 ? 2.f : 4.f);
         glEnable(GL_PROGRAM_POINT_SIZE);
         cloudVao.Bind();
-        glDrawArrays(GL_POINTS, 0, GLsizei(n));
+        glDrawArrays(GL_POINTS, 0, GLsizei(cloud.size()));
         glBindVertexArray(0);
         glDisable(GL_PROGRAM_POINT_SIZE);
         frames++;

@@ -171,12 +171,7 @@ TEST_F(RenderTargetTest, ClampsSubPixelsToTheMaximum) {
 // Pixel buffers the caller left bound (too small for the target) are neither read by Create nor
 // written by Read, and are bound again after.
 TEST_F(RenderTargetTest, LeavesTheCallersPixelBuffersAlone) {
-    GLuint buffers[2] = {0, 0};
-    glGenBuffers(2, buffers);
-    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, buffers[0]);
-    glBufferData(GL_PIXEL_UNPACK_BUFFER, 16, nullptr, GL_STATIC_DRAW);
-    glBindBuffer(GL_PIXEL_PACK_BUFFER, buffers[1]);
-    glBufferData(GL_PIXEL_PACK_BUFFER, 16, nullptr, GL_STATIC_READ);
+    CallersPixelBuffer unpack(GL_PIXEL_UNPACK_BUFFER), pack(GL_PIXEL_PACK_BUFFER);
     std::string error;
     RenderTarget target;
     ASSERT_TRUE(target.Create(32, 32, 0, &error)) << error;
@@ -187,14 +182,8 @@ TEST_F(RenderTargetTest, LeavesTheCallersPixelBuffersAlone) {
     EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
     ASSERT_EQ(image.width, 32);
     EXPECT_TRUE(Near(Pixel(image, 5, 7), 0, 255, 0, 1));
-    GLint unpack = 0, pack = 0;
-    glGetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &unpack);
-    glGetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &pack);
-    EXPECT_EQ(GLuint(unpack), buffers[0]);
-    EXPECT_EQ(GLuint(pack), buffers[1]);
-    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
-    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-    glDeleteBuffers(2, buffers);
+    EXPECT_TRUE(unpack.StillBound());
+    EXPECT_TRUE(pack.StillBound());
 }
 
 TEST_F(RenderTargetTest, LeavesTheCallersBindingsAndMoves) {

@@ -321,20 +321,15 @@ TEST_F(TextTest, DrawingRestoresGLState) {
 // error here, the buffer being too small): the atlas and a composed string's texture are uploaded
 // with none bound, and the caller's is bound again after.
 TEST_F(TextTest, ACallersPixelUnpackBufferIsNeitherReadNorUnbound) {
-    GLuint unpack = 0;
-    glGenBuffers(1, &unpack);
-    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, unpack);
-    glBufferData(GL_PIXEL_UNPACK_BUFFER, 16, nullptr, GL_STATIC_DRAW);
-    TextStats before = GetTextStats();
-    GetFont(41).Draw("unpack 41", ScreenMode(width, height) * Translate(20, 60, 0), vec3(1, 1, 1), 41);
-    EXPECT_EQ(GetTextStats().atlasesBuilt, before.atlasesBuilt + 1) << "a size not drawn before";
-    EXPECT_EQ(GetTextStats().stringsComposed, before.stringsComposed + 1) << "at whole pixels";
-    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
-    GLint bound = 0;
-    glGetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &bound);
-    EXPECT_EQ(GLuint(bound), unpack);
-    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
-    glDeleteBuffers(1, &unpack);
+    {
+        CallersPixelBuffer unpack(GL_PIXEL_UNPACK_BUFFER);
+        TextStats before = GetTextStats();
+        GetFont(41).Draw("unpack 41", ScreenMode(width, height) * Translate(20, 60, 0), vec3(1, 1, 1), 41);
+        EXPECT_EQ(GetTextStats().atlasesBuilt, before.atlasesBuilt + 1) << "a size not drawn before";
+        EXPECT_EQ(GetTextStats().stringsComposed, before.stringsComposed + 1) << "at whole pixels";
+        EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+        EXPECT_TRUE(unpack.StillBound());
+    }
     EXPECT_GT(FindInk(target.Read()).count, 300);
 }
 

@@ -72,19 +72,15 @@ TEST_F(TextureTest, TwoByTwoImageSampledAtTexelCentresGivesItsColours) {
 // A pixel unpack buffer the caller left bound would make the pixel pointer an offset into it: the
 // upload reads the pixels given, with none bound, and binds the caller's again after.
 TEST_F(TextureTest, UploadIgnoresAndKeepsACallersPixelUnpackBuffer) {
-    GLuint unpack = 0;
-    glGenBuffers(1, &unpack);
-    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, unpack);
-    glBufferData(GL_PIXEL_UNPACK_BUFFER, 4, nullptr, GL_STATIC_DRAW);  // too small for the image
-    const uint8_t grey[3 * 3] = {10, 20, 30, 40, 200, 60, 70, 80, 90};
-    Texture texture = LoadTexture(grey, 3, 3, 1, 0, false);
-    ASSERT_TRUE(texture);
-    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
-    GLint bound = 0;
-    glGetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &bound);
-    EXPECT_EQ(GLuint(bound), unpack);
-    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
-    glDeleteBuffers(1, &unpack);
+    Texture texture;
+    {
+        CallersPixelBuffer unpack(GL_PIXEL_UNPACK_BUFFER);  // too small for the image
+        const uint8_t grey[3 * 3] = {10, 20, 30, 40, 200, 60, 70, 80, 90};
+        texture = LoadTexture(grey, 3, 3, 1, 0, false);
+        ASSERT_TRUE(texture);
+        EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+        EXPECT_TRUE(unpack.StillBound());
+    }
     Image out = Draw(texture, 3, 3);
     EXPECT_TRUE(Near(Pixel(out, 1, 1), 200, 200, 200, 1));
 }

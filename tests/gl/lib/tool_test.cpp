@@ -172,33 +172,36 @@ TEST(Tool, NoUsableOpenGLIsAClearError) {
     }
 }
 
-TEST(Tool, ViewRendersAMeshFile) {
-    std::string out = OutputDir() + "/tool-view.png",
-                mesh = std::string(ABINITIO_SOURCE_DIR) + "/assets/meshes/spot/spot_triangulated.obj";
+// How far the middle of `abinitio view mesh --size 96x96` is from its corner (the background), or -1
+// with a test failure if the view fails.
+int ViewMiddleAgainstCorner(const std::string &mesh, const std::string &out) {
     std::remove(out.c_str());
     Result r = Tool("view " + mesh + " --size 96x96 --out " + out);
-    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_EQ(r.code, 0) << r.output;
     Image image;
     std::string error;
-    ASSERT_TRUE(ReadImage(out, image, &error)) << error;
+    if (r.code != 0) return -1;
+    if (!ReadImage(out, image, &error)) {
+        ADD_FAILURE() << error;
+        return -1;
+    }
+    return Distance(Pixel(image, 48, 40), Pixel(image, 1, 1));
+}
+
+TEST(Tool, ViewRendersAMeshFile) {
     // The grey mesh covers the middle; the corner is the background.
-    Rgb centre = Pixel(image, 48, 40), corner = Pixel(image, 1, 1);
-    EXPECT_GT(Distance(centre, corner), 60) << "no mesh in the middle of the picture";
+    std::string mesh = std::string(ABINITIO_SOURCE_DIR) + "/assets/meshes/spot/spot_triangulated.obj";
+    EXPECT_GT(ViewMiddleAgainstCorner(mesh, OutputDir() + "/tool-view.png"), 60)
+        << "no mesh in the middle of the picture";
 }
 
 // Coordinates near the float limit (3.4e38), whose range overflows a float, are still scaled to the
 // view (SetUnitSize in double): the triangle fills the middle rather than leaving the picture blank.
 TEST(Tool, ViewOfCoordinatesNearTheFloatLimitIsNotBlank) {
-    std::string out = OutputDir() + "/tool-view-far.png", mesh = OutputDir() + "/far.obj";
+    std::string mesh = OutputDir() + "/far.obj";
     { std::ofstream(mesh) << "v -3e38 -3e38 0\nv 3e38 -3e38 0\nv 0 3e38 1e38\nf 1 2 3\n"; }
-    std::remove(out.c_str());
-    Result r = Tool("view " + mesh + " --size 96x96 --out " + out);
-    ASSERT_EQ(r.code, 0) << r.output;
-    Image image;
-    std::string error;
-    ASSERT_TRUE(ReadImage(out, image, &error)) << error;
-    Rgb centre = Pixel(image, 48, 40), corner = Pixel(image, 1, 1);
-    EXPECT_GT(Distance(centre, corner), 60) << "no triangle in the middle of the picture";
+    EXPECT_GT(ViewMiddleAgainstCorner(mesh, OutputDir() + "/tool-view-far.png"), 60)
+        << "no triangle in the middle of the picture";
 }
 
 // A mesh without uvs cannot show a texture: view still renders it, and says why it is plain.
